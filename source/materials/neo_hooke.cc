@@ -18,13 +18,14 @@ namespace surfin
       prm.declare_entry("bulk modulus",
                         "1e5",
                         dealii::Patterns::Double(),
-                        "Compression modulus K of the Neo-Hooke law (4.26), "
-                        "in the stress unit of the scene (MPa). Must be > 0.");
+                        "Compression modulus K of the elastic law ((4.26), "
+                        "(4.61) or (3.24)), in the stress unit of the scene "
+                        "(MPa). Must be > 0.");
       prm.declare_entry("shear modulus",
                         "2",
                         dealii::Patterns::Double(),
-                        "Shear modulus G = mu of the Neo-Hooke law (4.26) "
-                        "(MPa). Must be > 0.");
+                        "Shear modulus G = mu of the elastic law (MPa). "
+                        "Must be > 0.");
     }
 
 

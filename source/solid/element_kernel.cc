@@ -92,11 +92,34 @@ namespace surfin
 
 
     Tensor<2, 3>
-    ElementKernel::stress(const PointKinematics &k) const
+    ElementKernel::material_deformation(const PointKinematics &k) const
     {
       if (settings_.type == ElementType::p1p1)
-        return settings_.material.piola_stress(std::cbrt(k.phi / k.J) * k.F);
-      return settings_.material.piola_stress(k.F);
+        return std::cbrt(k.phi / k.J) * k.F;
+      return k.F;
+    }
+
+
+    void
+    ElementKernel::material_stress(const Tensor<2, 3>      &F,
+                                   const QuadratureHistory &history,
+                                   Tensor<2, 3>            &P,
+                                   Tensor<4, 3>            *A,
+                                   materials::PlasticState *updated) const
+    {
+      try
+        {
+          settings_.material.stress(F, history.plastic, P, A, updated);
+        }
+      catch (const materials::ReturnMappingFailure &failure)
+        {
+          throw StepFailure(failure.what());
+        }
+      catch (const std::domain_error &failure)
+        {
+          throw StepFailure(std::string("plastic return map: ") +
+                            failure.what());
+        }
     }
 
 
@@ -145,7 +168,7 @@ namespace surfin
 
           if (!mixed)
             {
-              settings_.material.stress_and_tangent(k.F, P, A_material);
+              material_stress(k.F, history[q], P, &A_material, nullptr);
               for (unsigned int i = 0; i < 2; ++i)
                 for (unsigned int J = 0; J < 2; ++J)
                   for (unsigned int kk = 0; kk < 2; ++kk)
@@ -156,7 +179,7 @@ namespace surfin
             {
               // (4.4) and the chain rule (4.17), (4.18), (4.21).
               const double c = std::cbrt(k.phi / k.J);
-              settings_.material.stress_and_tangent(c * k.F, P, A_material);
+              material_stress(c * k.F, history[q], P, &A_material, nullptr);
               Tensor<2, 3> A_F; // A_material : F
               for (unsigned int i = 0; i < 3; ++i)
                 for (unsigned int J = 0; J < 3; ++J)
@@ -243,9 +266,10 @@ namespace surfin
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           kinematics(fe_values, q, history[q], d, k);
-          updated[q].F_history = settings_.type == ElementType::p1p1
-                                   ? std::cbrt(k.phi / k.J) * k.F
-                                   : k.F;
+          updated[q].F_history = material_deformation(k);
+          Tensor<2, 3> P;
+          material_stress(
+            updated[q].F_history, history[q], P, nullptr, &updated[q].plastic);
         }
     }
 
@@ -262,12 +286,12 @@ namespace surfin
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           kinematics(fe_values, q, history[q], d, k);
-          const Tensor<2, 3> F_stress = settings_.type == ElementType::p1p1
-                                          ? std::cbrt(k.phi / k.J) * k.F
-                                          : k.F;
-          const Tensor<2, 3> sigma = settings_.material.piola_stress(F_stress) *
-                                     transpose(F_stress) /
-                                     determinant(F_stress);
+          const Tensor<2, 3>      F_stress = material_deformation(k);
+          Tensor<2, 3>            P;
+          materials::PlasticState state;
+          material_stress(F_stress, history[q], P, nullptr, &state);
+          const Tensor<2, 3> sigma =
+            P * transpose(F_stress) / determinant(F_stress);
           const double mean = trace(sigma) / 3.0;
           Tensor<2, 3> dev  = sigma;
           for (unsigned int i = 0; i < 3; ++i)
@@ -277,10 +301,12 @@ namespace surfin
           result.pressure += -mean * dV;
           result.J += k.J * dV;
           result.von_mises += std::sqrt(1.5 * scalar_product(dev, dev)) * dV;
+          result.plastic_strain += state.eps_p * dV;
         }
       result.pressure /= volume;
       result.J /= volume;
       result.von_mises /= volume;
+      result.plastic_strain /= volume;
       return result;
     }
   } // namespace solid

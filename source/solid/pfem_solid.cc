@@ -48,11 +48,11 @@ namespace surfin
 
       ElementSettings settings;
       settings.type     = parameters.element;
-      settings.material = materials::NeoHooke(parameters.moduli.bulk_modulus,
-                                              parameters.moduli.shear_modulus);
+      settings.material = materials::SolidMaterial(parameters.material);
       settings.stabilisation_over_shear =
         parameters.element == ElementType::p1p1
-          ? parameters.stabilisation_factor / parameters.moduli.shear_modulus
+          ? parameters.stabilisation_factor /
+              parameters.material.moduli.shear_modulus
           : 0.0;
       settings.density    = parameters.density;
       settings.inertia    = parameters.inertia;
@@ -590,32 +590,57 @@ namespace surfin
         if (dof_is_displacement[i])
           velocity[i] = (s.solution[i] - s.old_solution[i]) / dt;
 
+      // The history at the end of the step, at the old quadrature points.
+      using namespace dealii;
+      const bool plastic = kernel->settings().material.has_history();
+      std::vector<QuadratureHistory> updated;
+      if (moves_mesh() || plastic)
+        {
+          updated.resize(s.history.size());
+          for_each_cell(
+            [&](const FEValues<2> &fe_values, const LocalValues &local) {
+              kernel->updated_history(fe_values,
+                                      local.history,
+                                      local.d,
+                                      updated.begin() +
+                                        local.cell_index * quadrature.size());
+            });
+        }
+
       if (!moves_mesh())
         {
+          // Total Lagrangian: F_history stays I, only the plastic history
+          // advances.
+          for (std::size_t q = 0; q < updated.size(); ++q)
+            s.history[q].plastic = updated[q].plastic;
           s.old_solution = s.solution;
           s.velocity     = velocity;
           return;
         }
 
-      // Move the points, update the history at the old quadrature
-      // points and keep it (at their new positions) for the transfer.
-      using namespace dealii;
-      std::vector<QuadratureHistory> updated(s.history.size());
-      for_each_cell(
-        [&](const FEValues<2> &fe_values, const LocalValues &local) {
-          kernel->updated_history(fe_values,
-                                  local.history,
-                                  local.d,
-                                  updated.begin() +
-                                    local.cell_index * quadrature.size());
-        });
-
+      // Keep the updated history at the moved quadrature points for the
+      // transfer: F_n (deformation), and F_p (det = 1, always ISO2) and
+      // eps_p (linear) of a plastic material.
       old_states.tensor_kinds = {transfer::TensorKind::deformation};
       old_states.scalar_kinds = {};
-      old_states.positions    = quadrature_points(&s.solution);
+      if (plastic)
+        {
+          old_states.tensor_kinds.push_back(
+            transfer::TensorKind::isochoric_deformation);
+          old_states.scalar_kinds.push_back(transfer::ScalarKind::plain);
+        }
+      old_states.positions = quadrature_points(&s.solution);
       old_states.allocate();
+      const unsigned int n_tensors = old_states.n_tensors();
       for (std::size_t q = 0; q < updated.size(); ++q)
-        old_states.tensors[q] = updated[q].F_history;
+        {
+          old_states.tensors[q * n_tensors] = updated[q].F_history;
+          if (plastic)
+            {
+              old_states.tensors[q * n_tensors + 1] = updated[q].plastic.F_p;
+              old_states.scalars[q]                 = updated[q].plastic.eps_p;
+            }
+        }
 
       auto &cloud = s.cloud;
       for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -694,24 +719,31 @@ namespace surfin
 
       {
         dealii::TimerOutput::Scope timer(computing_timer, "transfer");
+        // Same cells in the same order without remeshing: the quadrature
+        // points keep their index.
+        transfer::QuadratureStates        transferred;
+        const transfer::QuadratureStates *states = &old_states;
         if (parameters.remesh)
           {
-            transfer::QuadratureStates new_states;
-            new_states.tensor_kinds = old_states.tensor_kinds;
-            new_states.scalar_kinds = old_states.scalar_kinds;
-            new_states.positions    = quadrature_points(nullptr);
+            transferred.tensor_kinds = old_states.tensor_kinds;
+            transferred.scalar_kinds = old_states.scalar_kinds;
+            transferred.positions    = quadrature_points(nullptr);
             transfer::transfer_states(parameters.transfer,
                                       old_states,
-                                      new_states);
-            s.history.resize(new_states.n_points());
-            for (std::size_t q = 0; q < s.history.size(); ++q)
-              s.history[q].F_history = new_states.tensors[q];
+                                      transferred);
+            states = &transferred;
           }
-        else
-          // Same cells in the same order: the quadrature points keep their
-          // index.
-          for (std::size_t q = 0; q < s.history.size(); ++q)
-            s.history[q].F_history = old_states.tensors[q];
+        const unsigned int n_tensors = states->n_tensors();
+        s.history.resize(states->n_points());
+        for (std::size_t q = 0; q < s.history.size(); ++q)
+          {
+            s.history[q].F_history = states->tensors[q * n_tensors];
+            if (n_tensors > 1)
+              {
+                s.history[q].plastic.F_p   = states->tensors[q * n_tensors + 1];
+                s.history[q].plastic.eps_p = states->scalars[q];
+              }
+          }
         for (const auto &h : s.history)
           if (!(determinant(h.F_history) > 0))
             throw StepFailure("the transferred history has det F <= 0");
@@ -746,14 +778,16 @@ namespace surfin
 
       Vector<double> pressure(triangulation.n_active_cells()),
         volume_ratio(triangulation.n_active_cells()),
-        von_mises(triangulation.n_active_cells());
+        von_mises(triangulation.n_active_cells()),
+        plastic_strain(triangulation.n_active_cells());
       for_each_cell(
         [&](const FEValues<2> &fe_values, const LocalValues &local) {
           const CellResults r =
             kernel->cell_results(fe_values, local.history, local.d);
-          pressure[local.cell_index]     = r.pressure;
-          volume_ratio[local.cell_index] = r.J;
-          von_mises[local.cell_index]    = r.von_mises;
+          pressure[local.cell_index]       = r.pressure;
+          volume_ratio[local.cell_index]   = r.J;
+          von_mises[local.cell_index]      = r.von_mises;
+          plastic_strain[local.cell_index] = r.plastic_strain;
         });
 
       std::vector<std::string> names(2, "displacement");
@@ -779,6 +813,10 @@ namespace surfin
       data_out.add_data_vector(von_mises,
                                "von_Mises",
                                DataOut<2>::type_cell_data);
+      if (kernel->settings().material.has_history())
+        data_out.add_data_vector(plastic_strain,
+                                 "plastic_strain",
+                                 DataOut<2>::type_cell_data);
       data_out.build_patches(mapping,
                              parameters.element == ElementType::tri6 ? 2 : 1);
 

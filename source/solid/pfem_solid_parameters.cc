@@ -39,7 +39,7 @@ namespace surfin
 
       prm.enter_subsection("material");
       {
-        materials::ElasticModuli::declare_parameters(prm);
+        materials::SolidMaterialParameters::declare_parameters(prm);
         prm.declare_entry("density",
                           "1e-3",
                           Patterns::Double(0),
@@ -172,7 +172,7 @@ namespace surfin
     PFEMSolidParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       in_subsection(prm, "material", [&]() {
-        moduli.parse_parameters(prm);
+        material.parse_parameters(prm);
         density = prm.get_double("density");
       });
 
@@ -188,7 +188,7 @@ namespace surfin
                               "stabilised (element = " +
                               element_type_name(element) + ")");
         if (stabilisation_factor_text == "K/10")
-          stabilisation_factor = moduli.bulk_modulus / 10.0;
+          stabilisation_factor = material.moduli.bulk_modulus / 10.0;
         else
           {
             std::istringstream in(stabilisation_factor_text);

@@ -300,10 +300,22 @@ namespace surfin
             std::array<dealii::Tensor<2, 3>, 3> values;
             for (unsigned int i = 0; i < 3; ++i)
               values[i] = old_states.tensors[corners[i] * n_tensors + k];
-            new_states.tensors[new_point * n_tensors + k] =
-              old_states.tensor_kinds[k] == TensorKind::deformation
-                ? interpolate_deformation(values, weights, treatment)
-                : linear_interpolation(values, weights);
+            switch (old_states.tensor_kinds[k])
+              {
+                case TensorKind::deformation:
+                  new_states.tensors[new_point * n_tensors + k] =
+                    interpolate_deformation(values, weights, treatment);
+                  break;
+                case TensorKind::isochoric_deformation:
+                  new_states.tensors[new_point * n_tensors + k] =
+                    interpolate_deformation(values,
+                                            weights,
+                                            IsochoricTreatment::iso2);
+                  break;
+                default:
+                  new_states.tensors[new_point * n_tensors + k] =
+                    linear_interpolation(values, weights);
+              }
           }
 
         const unsigned int n_scalars = old_states.n_scalars();

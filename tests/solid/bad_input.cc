@@ -53,6 +53,27 @@ main()
   case_with("negative modulus",
             "modulus.prm",
             base + "subsection material\n  set shear modulus = -2\nend\n");
+  case_with("zero bulk modulus",
+            "bulk.prm",
+            base + "subsection material\n  set bulk modulus = 0\nend\n");
+  case_with("yield stress <= 0",
+            "yield.prm",
+            base + "subsection material\n  set model = J2 plasticity\n"
+                   "  subsection hardening\n    set initial yield stress = 0\n"
+                   "  end\nend\n");
+  case_with("Swift law with zero initial yield stress",
+            "swift.prm",
+            base + "subsection material\n  set model = J2 plasticity\n"
+                   "  subsection hardening\n    set law = Swift\n"
+                   "    set Swift strain offset = 0\n  end\nend\n");
+  case_with("softening",
+            "softening.prm",
+            base + "subsection material\n  set model = J2 plasticity\n"
+                   "  subsection hardening\n    set hardening modulus = -1\n"
+                   "  end\nend\n");
+  case_with("elastic energy given for a hyperelastic material",
+            "energy.prm",
+            base + "subsection material\n  set elastic energy = (3.24)\nend\n");
   case_with("resume without a restart file",
             "resume.prm",
             "subsection output\n  set directory = empty\nend\n"

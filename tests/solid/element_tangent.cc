@@ -1,7 +1,8 @@
 // The element tangent of TRI3, TRI6 and P1P1 (updated Lagrangian on B_n with
 // a non-trivial history F_n, inertia on) equals the central finite
 // difference of the element residual, and the residual vanishes in the
-// stress-free state.
+// stress-free state; for Neo-Hooke and for J2 plasticity in plastic flow from
+// a plastic history (F_p, eps_p).
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -22,7 +23,7 @@ using namespace surfin::solid;
 namespace
 {
   void
-  check(const ElementType type)
+  check(const ElementType type, const bool plastic)
   {
     Triangulation<2>            tria;
     const std::vector<Point<2>> vertices = {Point<2>(0.1, 0.0),
@@ -52,8 +53,21 @@ namespace
     fe_values.reinit(dof_handler.begin_active());
 
     ElementSettings settings;
-    settings.type     = type;
-    settings.material = surfin::materials::NeoHooke(501.0, 3.2296);
+    settings.type = type;
+    surfin::materials::SolidMaterialParameters material;
+    material.moduli.bulk_modulus  = 501.0;
+    material.moduli.shear_modulus = 3.2296;
+    if (plastic)
+      {
+        material.model = "J2 plasticity";
+        material.hardening.type =
+          surfin::materials::HardeningLaw::Type::saturation_linear;
+        material.hardening.initial_yield_stress = 0.02;
+        material.hardening.saturation_stress    = 0.04;
+        material.hardening.saturation_rate      = 10.0;
+        material.hardening.hardening_modulus    = 0.1;
+      }
+    settings.material = surfin::materials::SolidMaterial(material);
     settings.stabilisation_over_shear = 50.1 / 3.2296;
     settings.density                  = 1e-3;
     settings.inertia                  = true;
@@ -71,6 +85,13 @@ namespace
         history[q].F_history = type == ElementType::p1p1
                                  ? std::cbrt(0.98 / determinant(F_n)) * F_n
                                  : F_n;
+        if (plastic)
+          {
+            // An isochoric plastic history.
+            Tensor<2, 3> &F_p = history[q].plastic.F_p;
+            F_p[0][0] = 1.02, F_p[0][1] = 0.03 * q, F_p[1][1] = 1 / 1.02;
+            history[q].plastic.eps_p = 0.05;
+          }
       }
 
     const unsigned int n = fe->n_dofs_per_cell();
@@ -106,7 +127,9 @@ namespace
             max_entry       = std::max(max_entry, std::abs(K(i, j)));
           }
       }
-    std::cout << element_type_name(type) << ": " << n
+    const std::string name =
+      element_type_name(type) + (plastic ? " J2 plasticity" : " Neo-Hooke");
+    std::cout << name << ": " << n
               << " dofs, tangent = finite difference to 1e-6 relative: "
               << (max_error <= 1e-6 * max_entry ? "yes" : "no") << std::endl;
 
@@ -121,8 +144,7 @@ namespace
         zero[i] = 1.0;
     free_kernel.assemble(
       fe_values, fresh.cbegin(), zero, zero, zero, dt, r, nullptr);
-    std::cout << element_type_name(type)
-              << ": residual of the stress-free state = 0: "
+    std::cout << name << ": residual of the stress-free state = 0: "
               << (r.linfty_norm() < 1e-12 ? "yes" : "no") << std::endl;
   }
 } // namespace
@@ -132,9 +154,12 @@ main()
 {
   try
     {
-      check(ElementType::tri3);
-      check(ElementType::tri6);
-      check(ElementType::p1p1);
+      for (const bool plastic : {false, true})
+        {
+          check(ElementType::tri3, plastic);
+          check(ElementType::tri6, plastic);
+          check(ElementType::p1p1, plastic);
+        }
     }
   catch (const std::exception &exception)
     {

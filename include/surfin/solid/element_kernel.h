@@ -6,7 +6,7 @@
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
-#include <surfin/materials/neo_hooke.h>
+#include <surfin/materials/solid_material.h>
 
 #include <stdexcept>
 #include <string>
@@ -55,17 +55,20 @@ namespace surfin
      * the volume follows the smooth nodal phi and the oscillating
      * volumetric part of the displacement-based F is discarded every step
      * (section 4.1.2). J_n = det F_n gives the push forward (2.19)-(2.21).
+     * The plastic history (F_p, eps_p) of section 4.4 belongs to the F the
+     * stress is evaluated at (F~ for P1P1).
      */
     struct QuadratureHistory
     {
-      dealii::Tensor<2, 3> F_history = dealii::unit_symmetric_tensor<3>();
+      dealii::Tensor<2, 3>    F_history = dealii::unit_symmetric_tensor<3>();
+      materials::PlasticState plastic;
     };
 
     /// What an element needs besides its geometry and unknowns.
     struct ElementSettings
     {
-      ElementType         type = ElementType::tri3;
-      materials::NeoHooke material{1.0, 1.0};
+      ElementType              type = ElementType::tri3;
+      materials::SolidMaterial material{materials::SolidMaterialParameters()};
       /// alpha_s^phi / G of (4.7) (P1P1 only).
       double               stabilisation_over_shear = 0.0;
       double               density                  = 0.0;
@@ -80,6 +83,8 @@ namespace surfin
       double pressure  = 0.0;
       double J         = 0.0;
       double von_mises = 0.0;
+      /// Equivalent plastic strain eps_p (0 for hyperelastic materials).
+      double plastic_strain = 0.0;
     };
 
     /**
@@ -121,7 +126,7 @@ namespace surfin
         const dealii::Vector<double>                        &d,
         std::vector<QuadratureHistory>::iterator             updated) const;
 
-      /// Pressure, J and von Mises stress of the cell.
+      /// Pressure, J, von Mises stress and plastic strain of the cell.
       CellResults
       cell_results(const dealii::FEValues<2> &fe_values,
                    const std::vector<QuadratureHistory>::const_iterator history,
@@ -153,9 +158,18 @@ namespace surfin
                  const dealii::Vector<double> &d,
                  PointKinematics              &k) const;
 
-      /// Stress paired with grad delta u: P(F) or P(F~) for P1P1.
+      /// The deformation the material sees: F, or F~ of (4.4) for P1P1.
       dealii::Tensor<2, 3>
-      stress(const PointKinematics &k) const;
+      material_deformation(const PointKinematics &k) const;
+
+      /// The material's stress (and tangent, and updated history) at the
+      /// material deformation @p F; a failed return map is a StepFailure.
+      void
+      material_stress(const dealii::Tensor<2, 3> &F,
+                      const QuadratureHistory    &history,
+                      dealii::Tensor<2, 3>       &P,
+                      dealii::Tensor<4, 3>       *A,
+                      materials::PlasticState    *updated) const;
     };
   } // namespace solid
 } // namespace surfin

@@ -35,10 +35,10 @@ namespace surfin
       std::string stabilisation_factor_text = "K/10";
       double      stabilisation_factor      = 0.0;
       // Material and loads.
-      materials::ElasticModuli moduli;
-      double                   density = 1.0e-3;
-      bool                     inertia = false;
-      dealii::Tensor<1, 2>     body_force;
+      materials::SolidMaterialParameters material;
+      double                             density = 1.0e-3;
+      bool                               inertia = false;
+      dealii::Tensor<1, 2>               body_force;
       // Time stepping.
       double       end_time          = 200.0;
       double       output_interval   = 1.0;

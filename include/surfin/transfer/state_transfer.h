@@ -41,6 +41,10 @@ namespace surfin
       /// A deformation gradient (det > 0): interpolated with the chosen
       /// IsochoricTreatment.
       deformation,
+      /// A deformation with det = 1 by construction (the plastic F_p of
+      /// section 4.4): always interpolated with ISO2, which keeps det = 1
+      /// whatever the treatment chosen for the other tensors.
+      isochoric_deformation,
       /// Any other tensor: plain component-wise interpolation.
       plain
     };

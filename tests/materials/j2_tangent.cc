@@ -1,0 +1,137 @@
+// The consistent tangent (4.65) of the J2 plasticity against central finite
+// differences of the stress (each evaluation a full return map from the
+// same old state), in an elastic and a plastic state, for both elastic
+// energies and the three hardening laws; and the Mandel stresses (4.62) and
+// of (3.24) against 2 C_e dpsi_e/dC_e by central differences of the energy.
+#include <surfin/materials/j2_plasticity.h>
+
+#include <cmath>
+#include <iostream>
+
+using namespace dealii;
+using namespace surfin::materials;
+
+namespace
+{
+  Tensor<2, 3>
+  deformation(const double scale)
+  {
+    Tensor<2, 3> F;
+    const double values[3][3] = {{0.11, 0.23, 0.0},
+                                 {-0.07, -0.09, 0.0},
+                                 {0.0, 0.0, 0.0}};
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        F[i][j] = (i == j ? 1.0 : 0.0) + scale * values[i][j];
+    return F;
+  }
+
+  double
+  tangent_error(const J2Plasticity &law,
+                const Tensor<2, 3> &F,
+                const PlasticState &old,
+                bool               &plastic)
+  {
+    PlasticState updated;
+    Tensor<2, 3> P;
+    Tensor<4, 3> A;
+    plastic          = law.update(F, old, updated, P, &A);
+    const double h   = 1e-6;
+    double       err = 0, norm = 0;
+    for (unsigned int k = 0; k < 3; ++k)
+      for (unsigned int L = 0; L < 3; ++L)
+        {
+          Tensor<2, 3> F_plus = F, F_minus = F, P_plus, P_minus;
+          F_plus[k][L] += h;
+          F_minus[k][L] -= h;
+          law.update(F_plus, old, updated, P_plus, nullptr);
+          law.update(F_minus, old, updated, P_minus, nullptr);
+          const Tensor<2, 3> dP = (P_plus - P_minus) / (2 * h);
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int J = 0; J < 3; ++J)
+              {
+                err += std::pow(A[i][J][k][L] - dP[i][J], 2);
+                norm += std::pow(dP[i][J], 2);
+              }
+        }
+    return std::sqrt(err / norm);
+  }
+} // namespace
+
+int
+main()
+{
+  HardeningLaw linear, swift, saturation;
+  linear.initial_yield_stress          = 0.45;
+  linear.hardening_modulus             = 2.0;
+  swift.type                           = HardeningLaw::Type::swift;
+  swift.swift_coefficient              = 1.0;
+  swift.swift_strain_offset            = 0.01;
+  swift.swift_exponent                 = 0.2;
+  saturation.type                      = HardeningLaw::Type::saturation_linear;
+  saturation.initial_yield_stress      = 0.45;
+  saturation.saturation_stress         = 0.715;
+  saturation.saturation_rate           = 16.93;
+  saturation.hardening_modulus         = 0.12924;
+  const char        *hardening_names[] = {"linear", "Swift", "saturation"};
+  const HardeningLaw laws[]            = {linear, swift, saturation};
+
+  for (const auto energy :
+       {ElasticEnergy::neo_hooke, ElasticEnergy::abaqus_neo_hooke})
+    {
+      const char *energy_name =
+        energy == ElasticEnergy::neo_hooke ? "(4.61)" : "(3.24)";
+      // Mandel stress against the derivative of the energy.
+      {
+        const J2Plasticity law(energy, 164.2, 79.7, linear);
+        Tensor<2, 3>       F = deformation(1.5);
+        F[2][2]              = 1.08;
+        const Tensor<2, 3> C = transpose(F) * F;
+        const Tensor<2, 3> M = law.mandel_stress(C);
+        const double       h = 1e-6;
+        Tensor<2, 3>       dpsi_dC;
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              Tensor<2, 3> C_plus = C, C_minus = C;
+              C_plus[i][j] += h;
+              C_minus[i][j] -= h;
+              dpsi_dC[i][j] =
+                (law.elastic_energy(C_plus) - law.elastic_energy(C_minus)) /
+                (2 * h);
+            }
+        const Tensor<2, 3> M_energy = 2.0 * C * dpsi_dC;
+        const Tensor<2, 3> I(unit_symmetric_tensor<3>());
+        std::cout << "energy " << energy_name << ": M = 2 C dpsi/dC to 1e-7: "
+                  << ((M - M_energy).norm() < 1e-7 * M.norm() ? "yes" : "no")
+                  << ", stress free at C = I: "
+                  << (law.mandel_stress(I).norm() < 1e-12 ? "yes" : "no")
+                  << std::endl;
+      }
+      for (unsigned int h = 0; h < 3; ++h)
+        {
+          const J2Plasticity law(energy, 164.2, 79.7, laws[h]);
+          // A plastic history: two steps of the path first.
+          PlasticState state, updated;
+          Tensor<2, 3> P;
+          law.update(deformation(0.5), state, updated, P, nullptr);
+          state = updated;
+          law.update(deformation(1.0), state, updated, P, nullptr);
+          state = updated;
+          bool         plastic_elastic, plastic_plastic;
+          const double error_elastic =
+            tangent_error(law, deformation(0.999), state, plastic_elastic);
+          const double error_plastic =
+            tangent_error(law, deformation(1.3), state, plastic_plastic);
+          std::cout << "energy " << energy_name << ", " << hardening_names[h]
+                    << " hardening: unloading step plastic: "
+                    << (plastic_elastic ? "yes" : "no")
+                    << ", tangent error < 1e-7: "
+                    << (error_elastic < 1e-7 ? "yes" : "no")
+                    << "; loading step plastic: "
+                    << (plastic_plastic ? "yes" : "no")
+                    << ", tangent error < 1e-7: "
+                    << (error_plastic < 1e-7 ? "yes" : "no") << std::endl;
+        }
+    }
+}
