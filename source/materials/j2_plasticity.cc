@@ -400,27 +400,23 @@ namespace surfin
           return true;
         }
 
-      // dF_p/dF from the converged local problem: dR/dx dx = -dR/dF dF.
-      using AD19 = Sacado::Fad::SFad<double, n_local + 9>;
-      Tensor<2, 3, AD19>        F_19;
-      std::array<AD19, n_local> x_19, residual_19;
+      // dF_p/dF from the converged local problem, dR/dx dx = -dR/dF dF:
+      // dR/dx is the Jacobian of the last iteration, evaluated at the
+      // converged unknowns; dR/dF is differentiated here.
+      Tensor<2, 3, AD9>        F_9;
+      std::array<AD9, n_local> x_9, residual_9;
       for (unsigned int i = 0; i < n_local; ++i)
-        x_19[i] = AD19(n_local + 9, i, x[i]);
+        x_9[i] = x[i];
       for (unsigned int k = 0; k < 3; ++k)
         for (unsigned int L = 0; L < 3; ++L)
-          F_19[k][L] = AD19(n_local + 9, n_local + 3 * k + L, F[k][L]);
-      local_residual(F_19, x_19.data(), old, residual_19.data());
-      dealii::FullMatrix<double> dR_dx(n_local, n_local), dR_dF(n_local, 9),
-        dx_dF(n_local, 9);
+          F_9[k][L] = AD9(9, 3 * k + L, F[k][L]);
+      local_residual(F_9, x_9.data(), old, residual_9.data());
+      dealii::FullMatrix<double> dR_dF(n_local, 9), dx_dF(n_local, 9);
       for (unsigned int i = 0; i < n_local; ++i)
-        {
-          for (unsigned int j = 0; j < n_local; ++j)
-            dR_dx(i, j) = residual_19[i].dx(j);
-          for (unsigned int j = 0; j < 9; ++j)
-            dR_dF(i, j) = -residual_19[i].dx(n_local + j);
-        }
-      dR_dx.gauss_jordan();
-      dR_dx.mmult(dx_dF, dR_dF);
+        for (unsigned int j = 0; j < 9; ++j)
+          dR_dF(i, j) = -residual_9[i].dx(j);
+      jacobian.gauss_jordan();
+      jacobian.mmult(dx_dF, dR_dF);
 
       // (4.65): P(F, F_p(F)) differentiated along F with F_p linearised.
       Tensor<2, 3, AD9> F_ad, F_p_ad;

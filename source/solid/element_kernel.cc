@@ -168,33 +168,43 @@ namespace surfin
 
           if (!mixed)
             {
-              material_stress(k.F, history[q], P, &A_material, nullptr);
-              for (unsigned int i = 0; i < 2; ++i)
-                for (unsigned int J = 0; J < 2; ++J)
-                  for (unsigned int kk = 0; kk < 2; ++kk)
-                    for (unsigned int L = 0; L < 2; ++L)
-                      A[i][J][kk][L] = A_material[i][J][kk][L];
+              material_stress(
+                k.F, history[q], P, tangent ? &A_material : nullptr, nullptr);
+              if (tangent)
+                for (unsigned int i = 0; i < 2; ++i)
+                  for (unsigned int J = 0; J < 2; ++J)
+                    for (unsigned int kk = 0; kk < 2; ++kk)
+                      for (unsigned int L = 0; L < 2; ++L)
+                        A[i][J][kk][L] = A_material[i][J][kk][L];
             }
           else
             {
               // (4.4) and the chain rule (4.17), (4.18), (4.21).
               const double c = std::cbrt(k.phi / k.J);
-              material_stress(c * k.F, history[q], P, &A_material, nullptr);
-              Tensor<2, 3> A_F; // A_material : F
-              for (unsigned int i = 0; i < 3; ++i)
-                for (unsigned int J = 0; J < 3; ++J)
-                  for (unsigned int m = 0; m < 3; ++m)
-                    for (unsigned int N = 0; N < 3; ++N)
-                      A_F[i][J] += A_material[i][J][m][N] * k.F[m][N];
-              for (unsigned int i = 0; i < 2; ++i)
-                for (unsigned int J = 0; J < 2; ++J)
-                  {
-                    for (unsigned int kk = 0; kk < 2; ++kk)
-                      for (unsigned int L = 0; L < 2; ++L)
-                        A[i][J][kk][L] = c * (A_material[i][J][kk][L] -
-                                              A_F[i][J] * F_inv_T[kk][L] / 3.0);
-                    dP_dphi[i][J] = c * A_F[i][J] / (3.0 * k.phi);
-                  }
+              material_stress(c * k.F,
+                              history[q],
+                              P,
+                              tangent ? &A_material : nullptr,
+                              nullptr);
+              if (tangent)
+                {
+                  Tensor<2, 3> A_F; // A_material : F
+                  for (unsigned int i = 0; i < 3; ++i)
+                    for (unsigned int J = 0; J < 3; ++J)
+                      for (unsigned int m = 0; m < 3; ++m)
+                        for (unsigned int N = 0; N < 3; ++N)
+                          A_F[i][J] += A_material[i][J][m][N] * k.F[m][N];
+                  for (unsigned int i = 0; i < 2; ++i)
+                    for (unsigned int J = 0; J < 2; ++J)
+                      {
+                        for (unsigned int kk = 0; kk < 2; ++kk)
+                          for (unsigned int L = 0; L < 2; ++L)
+                            A[i][J][kk][L] =
+                              c * (A_material[i][J][kk][L] -
+                                   A_F[i][J] * F_inv_T[kk][L] / 3.0);
+                        dP_dphi[i][J] = c * A_F[i][J] / (3.0 * k.phi);
+                      }
+                }
             }
 
           // Acceleration of the implicit Euler scheme (2.22).

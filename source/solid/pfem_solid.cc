@@ -30,20 +30,19 @@ namespace surfin
     PFEMSolid::declare_parameters(dealii::ParameterHandler &prm)
     {
       PFEMSolidParameters::declare_parameters(prm);
-      RectangleBlock::declare_parameters(prm);
+      declare_scene_parameters(prm);
     }
 
 
     PFEMSolid::PFEMSolid(dealii::ParameterHandler &prm)
         : prm(prm)
-        , scene(std::make_unique<RectangleBlock>())
         , mapping(dealii::FE_SimplexP<2>(1))
         , computing_timer(std::cout,
                           dealii::TimerOutput::never,
                           dealii::TimerOutput::wall_times)
     {
       parameters.parse_parameters(prm);
-      scene->parse_parameters(prm);
+      scene = create_scene(prm);
       prepare_output_directory(parameters.output_directory);
 
       ElementSettings settings;

@@ -83,6 +83,37 @@ namespace test_tools
         }
   }
 
+  /**
+   * Tip displacement of a Cook's membrane scene run as FEM with @p element
+   * on an n x n grid; prints it (3 digits) and whether it lies within 3 %
+   * of the reference interval [reference_low, reference_high].
+   */
+  inline double
+  cooks_membrane_tip(const std::string &scene,
+                     const std::string &element,
+                     const unsigned int n,
+                     const double       reference_low,
+                     const double       reference_high)
+  {
+    const auto summary =
+      run_scene(scene,
+                {"output/directory=" + element + "-" + std::to_string(n),
+                 "output/vtu every=0",
+                 "discretisation/element=" + element,
+                 "discretisation/method=FEM",
+                 "Cook's membrane/elements per side=" + std::to_string(n)});
+    const double u = summary.final_monitor_uy;
+    std::cout << element << " FEM, " << n << " elements per side: "
+              << (summary.completed ? "completed" : "stopped")
+              << ", tip u_y = " << std::round(u * 100) / 100
+              << ", within 3 % of the reference: "
+              << (u >= 0.97 * reference_low && u <= 1.03 * reference_high
+                    ? "yes"
+                    : "no")
+              << std::endl;
+    return u;
+  }
+
   /// Column @p name of history.csv in @p folder.
   inline std::vector<double>
   history_column(const std::string &folder, const std::string &name)

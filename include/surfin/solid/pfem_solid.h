@@ -138,10 +138,10 @@ namespace surfin
         std::vector<std::pair<double, std::string>> vtu_records;
       };
 
-      PFEMSolidParameters             parameters;
-      dealii::ParameterHandler       &prm;
-      std::unique_ptr<RectangleBlock> scene;
-      std::unique_ptr<ElementKernel>  kernel;
+      PFEMSolidParameters            parameters;
+      dealii::ParameterHandler      &prm;
+      std::unique_ptr<Scene>         scene;
+      std::unique_ptr<ElementKernel> kernel;
 
       // The mesh of the current step and its finite element space.
       dealii::Triangulation<2>             triangulation;

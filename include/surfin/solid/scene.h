@@ -40,6 +40,10 @@ namespace surfin
     public:
       virtual ~Scene() = default;
 
+      /// Read and check the scene's own parameters.
+      virtual void
+      parse_parameters(dealii::ParameterHandler &prm) = 0;
+
       /// Points with tags and reference nodal forces (full load).
       virtual void
       create_points(remeshing::PointCloud &cloud) const = 0;
@@ -83,7 +87,7 @@ namespace surfin
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void
-      parse_parameters(dealii::ParameterHandler &prm);
+      parse_parameters(dealii::ParameterHandler &prm) override;
 
       void
       create_points(remeshing::PointCloud &cloud) const override;
@@ -120,5 +124,63 @@ namespace surfin
       double                             load_end_x       = 1.0;
       double                             load_value       = -0.2;
     };
+
+
+    /**
+     * Cook's membrane: the quadrilateral with corners (0, 0), (48, 44),
+     * (48, 60), (0, 44) mm (section 4.5.1), seeded with an n x n grid of the
+     * bilinear map of the unit square, the left edge clamped and a vertical
+     * dead load of given total force (per unit thickness) on the right edge,
+     * distributed as a uniform traction: each right-edge segment's share goes
+     * half to each end point (1/n of the total at inner nodes, 1/(2n) at the
+     * corners, as in the thesis). Reported: the vertical reaction of the
+     * clamped edge and the vertical displacement of the tip (48, 60).
+     */
+    class CooksMembrane : public Scene
+    {
+    public:
+      enum Tag : std::uint8_t
+      {
+        left    = 1u << 0,
+        right   = 1u << 1,
+        bottom  = 1u << 2,
+        top     = 1u << 3,
+        monitor = 1u << 4
+      };
+
+      /// Declares subsection "Cook's membrane".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return left;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+    private:
+      unsigned int elements_per_side = 16;
+      double       total_load        = 1.0;
+    };
+
+
+    /// Declares "scene/type" and the parameters of every scene.
+    void
+    declare_scene_parameters(dealii::ParameterHandler &prm);
+
+    /// The scene chosen by "scene/type", with its parameters read.
+    std::unique_ptr<Scene>
+    create_scene(dealii::ParameterHandler &prm);
   } // namespace solid
 } // namespace surfin

@@ -1,0 +1,39 @@
+#include <surfin/solid/scene.h>
+
+namespace surfin
+{
+  namespace solid
+  {
+    void
+    declare_scene_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("scene");
+      prm.declare_entry("type",
+                        "rectangle block",
+                        dealii::Patterns::Selection(
+                          "rectangle block|Cook's membrane"),
+                        "rectangle block: the rubber blocks of 4.1.3 "
+                        "(subsections 'geometry', 'boundary conditions'); "
+                        "Cook's membrane: section 4.5.1 (subsection "
+                        "\"Cook's membrane\").");
+      prm.leave_subsection();
+      RectangleBlock::declare_parameters(prm);
+      CooksMembrane::declare_parameters(prm);
+    }
+
+
+    std::unique_ptr<Scene>
+    create_scene(dealii::ParameterHandler &prm)
+    {
+      std::unique_ptr<Scene> scene;
+      prm.enter_subsection("scene");
+      if (prm.get("type") == "Cook's membrane")
+        scene = std::make_unique<CooksMembrane>();
+      else
+        scene = std::make_unique<RectangleBlock>();
+      prm.leave_subsection();
+      scene->parse_parameters(prm);
+      return scene;
+    }
+  } // namespace solid
+} // namespace surfin
