@@ -18,7 +18,8 @@ namespace surfin
   void
   InputError::add_subsection(const std::string &subsection)
   {
-    parameter_ = parameter_.empty() ? subsection : subsection + "/" + parameter_;
+    parameter_ =
+      parameter_.empty() ? subsection : subsection + "/" + parameter_;
     update_message();
   }
 
@@ -41,11 +42,12 @@ namespace surfin
   void
   InputError::update_message()
   {
-    message_ = (file_.empty() ? std::string("Input error")
-                              : "Error in parameter file '" + file_ + "'") +
-               ": " +
-               (parameter_.empty() ? problem_ :
-                                     "parameter '" + parameter_ + "' " + problem_);
+    message_ =
+      (file_.empty() ? std::string("Input error")
+                     : "Error in parameter file '" + file_ + "'") +
+      ": " +
+      (parameter_.empty() ? problem_
+                          : "parameter '" + parameter_ + "' " + problem_);
   }
 
 
@@ -79,5 +81,14 @@ namespace surfin
       }
     for (std::size_t i = 0; i < parts.size(); ++i)
       prm.leave_subsection();
+  }
+
+
+  double
+  get_positive_double(dealii::ParameterHandler &prm, const std::string &name)
+  {
+    const double value = prm.get_double(name);
+    require_parameter(value > 0., name, "= " + prm.get(name) + ": must be > 0");
+    return value;
   }
 } // namespace surfin

@@ -72,22 +72,12 @@ namespace surfin
     void
     AlphaShapeParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
-      // Patterns::Double has no strict lower bound, so 0 passes the pattern
-      // and is caught here.
-      const auto require_positive = [&prm](const std::string &name) {
-        const double value = prm.get_double(name);
-        require_parameter(value > 0.,
-                          name,
-                          "= " + prm.get(name) + ": must be > 0");
-        return value;
-      };
-
-      alpha       = require_positive("alpha");
+      alpha       = get_positive_double(prm, "alpha");
       length_mode = prm.get("characteristic length") == "local"
                       ? CharacteristicLength::local
                       : CharacteristicLength::constant;
       if (length_mode == CharacteristicLength::constant)
-        l_char = require_positive("l_char");
+        l_char = get_positive_double(prm, "l_char");
       else
         l_char = prm.get_double("l_char");
     }

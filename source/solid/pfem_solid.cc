@@ -658,12 +658,12 @@ namespace surfin
     }
 
 
-    unsigned int
+    PFEMSolid::RemeshStatistics
     PFEMSolid::remesh()
     {
-      auto        &s         = *state;
-      auto        &cloud     = s.cloud;
-      unsigned int n_changed = 0;
+      auto            &s     = *state;
+      auto            &cloud = s.cloud;
+      RemeshStatistics statistics;
       {
         dealii::TimerOutput::Scope timer(computing_timer, "remeshing");
         if (parameters.remesh)
@@ -671,12 +671,48 @@ namespace surfin
             // d_avg of (2.54) on the previous mesh, at the new placements.
             cloud.d_avg =
               remeshing::average_neighbour_distance(cloud.X, s.mesh);
+
+            // Point insertion and removal (Algorithm 1) on the previous
+            // mesh; the previous cells in the new numbering, to count the
+            // changed ones.
+            std::vector<std::array<unsigned int, 2>> constrained_edges =
+              s.mesh.boundary_edges;
+            std::set<std::array<unsigned int, 3>> old_cells;
+            if (parameters.point_adaptivity.enable)
+              {
+                const auto result =
+                  remeshing::adapt_points(cloud,
+                                          s.mesh,
+                                          nodal_plastic_strain(),
+                                          parameters.point_adaptivity);
+                statistics.n_inserted = result.n_inserted();
+                statistics.n_removed  = result.n_removed();
+                constrained_edges     = result.boundary_edges;
+                // Kept points keep their order, so mapped cells stay
+                // canonical.
+                for (const auto &cell : s.mesh.cells)
+                  {
+                    std::array<unsigned int, 3> mapped;
+                    bool                        kept = true;
+                    for (unsigned int v = 0; v < 3; ++v)
+                      {
+                        mapped[v] = result.new_index[cell[v]];
+                        kept      = kept && mapped[v] !=
+                                         dealii::numbers::invalid_unsigned_int;
+                      }
+                    if (kept)
+                      old_cells.insert(mapped);
+                  }
+              }
+            else
+              old_cells.insert(s.mesh.cells.begin(), s.mesh.cells.end());
+
             remeshing::Mesh mesh;
             try
               {
                 mesh = remeshing::generate_alpha_shape_mesh(
                   cloud.X,
-                  s.mesh.boundary_edges,
+                  constrained_edges,
                   parameters.alpha_shape,
                   cloud.d_avg,
                   remeshing::MeshRegion::inside_constraints);
@@ -690,11 +726,9 @@ namespace surfin
             if (mesh.cells.empty())
               throw StepFailure("the alpha shape rejects every triangle");
 
-            std::set<std::array<unsigned int, 3>> old_cells(
-              s.mesh.cells.begin(), s.mesh.cells.end());
             for (const auto &cell : mesh.cells)
               if (old_cells.count(cell) == 0)
-                ++n_changed;
+                ++statistics.n_changed_cells;
 
             // Points the alpha shape left without a cell leave the body.
             std::vector<bool> used(cloud.size(), false);
@@ -756,7 +790,29 @@ namespace surfin
       s.old_solution = s.solution;
       s.velocity.reinit(dof_handler.n_dofs());
       nodal_to_dofs(cloud.velocity, s.velocity);
-      return n_changed;
+      return statistics;
+    }
+
+
+    std::vector<double>
+    PFEMSolid::nodal_plastic_strain() const
+    {
+      // eps_p of the accepted step waits in old_states (scalar 0 of a
+      // plastic material), one value per quadrature point of the previous
+      // mesh; cells are averaged over their (equally weighted) points.
+      if (old_states.n_scalars() == 0)
+        return {};
+      const unsigned int  n_q = quadrature.size();
+      std::vector<double> cell_values(state->mesh.cells.size(), 0.0);
+      for (std::size_t c = 0; c < cell_values.size(); ++c)
+        {
+          for (unsigned int q = 0; q < n_q; ++q)
+            cell_values[c] += old_states.scalars[c * n_q + q];
+          cell_values[c] /= n_q;
+        }
+      return remeshing::volume_weighted_nodal_average(state->cloud.X,
+                                                      state->mesh,
+                                                      cell_values);
     }
 
 

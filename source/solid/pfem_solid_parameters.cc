@@ -135,6 +135,10 @@ namespace surfin
       remeshing::AlphaShapeParameters::declare_parameters(prm);
       prm.leave_subsection();
 
+      prm.enter_subsection("point adaptivity");
+      remeshing::PointAdaptivityParameters::declare_parameters(prm);
+      prm.leave_subsection();
+
       prm.enter_subsection("transfer");
       transfer::TransferParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -243,6 +247,14 @@ namespace surfin
       in_subsection(prm, "remeshing", [&]() {
         alpha_shape.parse_parameters(prm);
       });
+
+      in_subsection(prm, "point adaptivity", [&]() {
+        point_adaptivity.parse_parameters(prm);
+      });
+      require_parameter(!point_adaptivity.enable || remesh,
+                        "point adaptivity/enable",
+                        "is true, but points are only inserted and removed "
+                        "with discretisation/method = PFEM");
 
       in_subsection(prm, "transfer", [&]() { transfer.parse_parameters(prm); });
 

@@ -18,7 +18,8 @@ namespace surfin
     {
       const std::string csv_header =
         "step,time,load_factor,reaction_force_y,monitor_uy,newton_iterations,"
-        "dt,n_elements,n_changed_elements,n_rollbacks\n";
+        "dt,n_elements,n_changed_elements,n_rollbacks,n_points,"
+        "n_points_inserted,n_points_removed\n";
 
       std::string
       format_duration(const double seconds)
@@ -185,7 +186,9 @@ namespace surfin
               const double       reaction   = reaction_force();
               const double       monitor    = monitor_displacement();
               accept_step(dt);
-              const unsigned int n_changed = moves_mesh() ? remesh() : 0;
+              const RemeshStatistics remeshed =
+                moves_mesh() ? remesh() : RemeshStatistics();
+              const unsigned int n_changed = remeshed.n_changed_cells;
 
               State &s = *state;
               s.time   = target;
@@ -198,7 +201,8 @@ namespace surfin
                   << load_factor(s.time) << ',' << reaction << ',' << monitor
                   << ',' << iterations << ',' << dt << ','
                   << s.mesh.cells.size() << ',' << n_changed << ','
-                  << s.n_rollbacks << '\n';
+                  << s.n_rollbacks << ',' << s.cloud.size() << ','
+                  << remeshed.n_inserted << ',' << remeshed.n_removed << '\n';
               s.csv_rows += row.str();
               std::ofstream(csv_file, std::ios::app) << row.str();
 
@@ -223,8 +227,11 @@ namespace surfin
                         << s.time << "  dt = " << std::setprecision(3) << dt
                         << std::defaultfloat << "  newton " << std::setw(2)
                         << iterations << "  elements " << s.mesh.cells.size()
-                        << "  changed " << n_changed
-                        << "  F_y = " << std::setprecision(6) << reaction
+                        << "  changed " << n_changed;
+              if (parameters.point_adaptivity.enable)
+                std::cout << "  points +" << remeshed.n_inserted << " -"
+                          << remeshed.n_removed;
+              std::cout << "  F_y = " << std::setprecision(6) << reaction
                         << "  u_y = " << monitor;
               if (parameters.print_timing)
                 {

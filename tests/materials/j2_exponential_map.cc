@@ -2,7 +2,7 @@
 // deformation path (exponential map (4.60)); the plastic strain grows
 // monotonically and the consistency condition Phi = 0 holds after every
 // plastic step, for all three hardening laws.
-#include <surfin/materials/j2_plasticity.h>
+#include "j2_test_laws.h"
 
 #include <cmath>
 #include <iostream>
@@ -13,22 +13,9 @@ using namespace surfin::materials;
 int
 main()
 {
-  HardeningLaw linear, swift, saturation;
-  linear.initial_yield_stress     = 0.45;
-  linear.hardening_modulus        = 0.5;
-  swift.type                      = HardeningLaw::Type::swift;
-  swift.swift_coefficient         = 1.0;
-  swift.swift_strain_offset       = 0.01;
-  swift.swift_exponent            = 0.2;
-  saturation.type                 = HardeningLaw::Type::saturation_linear;
-  saturation.initial_yield_stress = 0.45;
-  saturation.saturation_stress    = 0.715;
-  saturation.saturation_rate      = 16.93;
-  saturation.hardening_modulus    = 0.12924;
-
-  const char  *names[] = {"linear", "Swift", "saturation"};
-  unsigned int index   = 0;
-  for (const HardeningLaw &hardening : {linear, swift, saturation})
+  const auto   laws  = j2_test::hardening_laws(0.5);
+  unsigned int index = 0;
+  for (const HardeningLaw &hardening : laws)
     {
       const J2Plasticity law(ElasticEnergy::neo_hooke, 164.2, 79.7, hardening);
       PlasticState       state;
@@ -60,7 +47,8 @@ main()
           state     = updated;
           worst_det = std::max(worst_det, std::abs(determinant(state.F_p) - 1));
         }
-      std::cout << names[index++] << ": plastic steps " << n_plastic
+      std::cout << j2_test::hardening_names[index++] << ": plastic steps "
+                << n_plastic
                 << ", eps_p = " << std::round(state.eps_p * 1000) / 1000
                 << ", |det F_p - 1| < 1e-12: "
                 << (worst_det < 1e-12 ? "yes" : "no")

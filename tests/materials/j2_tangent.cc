@@ -3,7 +3,7 @@
 // same old state), in an elastic and a plastic state, for both elastic
 // energies and the three hardening laws; and the Mandel stresses (4.62) and
 // of (3.24) against 2 C_e dpsi_e/dC_e by central differences of the energy.
-#include <surfin/materials/j2_plasticity.h>
+#include "j2_test_laws.h"
 
 #include <cmath>
 #include <iostream>
@@ -61,20 +61,7 @@ namespace
 int
 main()
 {
-  HardeningLaw linear, swift, saturation;
-  linear.initial_yield_stress          = 0.45;
-  linear.hardening_modulus             = 2.0;
-  swift.type                           = HardeningLaw::Type::swift;
-  swift.swift_coefficient              = 1.0;
-  swift.swift_strain_offset            = 0.01;
-  swift.swift_exponent                 = 0.2;
-  saturation.type                      = HardeningLaw::Type::saturation_linear;
-  saturation.initial_yield_stress      = 0.45;
-  saturation.saturation_stress         = 0.715;
-  saturation.saturation_rate           = 16.93;
-  saturation.hardening_modulus         = 0.12924;
-  const char        *hardening_names[] = {"linear", "Swift", "saturation"};
-  const HardeningLaw laws[]            = {linear, swift, saturation};
+  const auto laws = j2_test::hardening_laws(2.0);
 
   for (const auto energy :
        {ElasticEnergy::neo_hooke, ElasticEnergy::abaqus_neo_hooke})
@@ -83,7 +70,7 @@ main()
         energy == ElasticEnergy::neo_hooke ? "(4.61)" : "(3.24)";
       // Mandel stress against the derivative of the energy.
       {
-        const J2Plasticity law(energy, 164.2, 79.7, linear);
+        const J2Plasticity law(energy, 164.2, 79.7, laws[0]);
         Tensor<2, 3>       F = deformation(1.5);
         F[2][2]              = 1.08;
         const Tensor<2, 3> C = transpose(F) * F;
@@ -123,7 +110,8 @@ main()
             tangent_error(law, deformation(0.999), state, plastic_elastic);
           const double error_plastic =
             tangent_error(law, deformation(1.3), state, plastic_plastic);
-          std::cout << "energy " << energy_name << ", " << hardening_names[h]
+          std::cout << "energy " << energy_name << ", "
+                    << j2_test::hardening_names[h]
                     << " hardening: unloading step plastic: "
                     << (plastic_elastic ? "yes" : "no")
                     << ", tangent error < 1e-7: "

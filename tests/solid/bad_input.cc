@@ -74,6 +74,18 @@ main()
   case_with("elastic energy given for a hyperelastic material",
             "energy.prm",
             base + "subsection material\n  set elastic energy = (3.24)\nend\n");
+  case_with("alpha_ins breakpoints out of order",
+            "breakpoints.prm",
+            base + "subsection point adaptivity\n"
+                   "  set alpha_ins plastic strains = 1, 0.2\nend\n");
+  case_with("empty adaptivity region",
+            "region.prm",
+            base + "subsection point adaptivity\n"
+                   "  set region y range = 3, 3\nend\n");
+  case_with("point adaptivity without remeshing",
+            "adaptivity_fem.prm",
+            base + "subsection discretisation\n  set method = FEM\nend\n"
+                   "subsection point adaptivity\n  set enable = true\nend\n");
   case_with("resume without a restart file",
             "resume.prm",
             "subsection output\n  set directory = empty\nend\n"

@@ -11,21 +11,6 @@
 int
 main()
 {
-  try
-    {
-      const std::string scene = "cooks_membrane_elastoplastic";
-      const double      low = 6.93, high = 7.00;
-      test_tools::cooks_membrane_tip(scene, "TRI6", 16, low, high);
-      test_tools::cooks_membrane_tip(scene, "P1P1", 24, low, high);
-      const double u_tri3 =
-        test_tools::cooks_membrane_tip(scene, "TRI3", 16, low, high);
-      std::cout << "TRI3 clearly stiffer (below 90 % of the reference): "
-                << (u_tri3 < 0.9 * low ? "yes" : "no") << std::endl;
-    }
-  catch (const std::exception &exception)
-    {
-      std::cerr << exception.what() << std::endl;
-      return 1;
-    }
-  return 0;
+  return test_tools::check_cooks_membrane_reference(
+    "cooks_membrane_elastoplastic", 16, 24, 6.93, 7.00);
 }

@@ -114,6 +114,36 @@ namespace test_tools
     return u;
   }
 
+  /**
+   * A Cook's membrane reference check: TRI6 and P1P1 (on n x n grids) within
+   * 3 % of the reference interval, TRI3 on a 16 x 16 grid below 90 % of it.
+   */
+  inline int
+  check_cooks_membrane_reference(const std::string &scene,
+                                 const unsigned int n_tri6,
+                                 const unsigned int n_p1p1,
+                                 const double       reference_low,
+                                 const double       reference_high)
+  {
+    try
+      {
+        cooks_membrane_tip(
+          scene, "TRI6", n_tri6, reference_low, reference_high);
+        cooks_membrane_tip(
+          scene, "P1P1", n_p1p1, reference_low, reference_high);
+        const double u_tri3 =
+          cooks_membrane_tip(scene, "TRI3", 16, reference_low, reference_high);
+        std::cout << "TRI3 clearly stiffer (below 90 % of the reference): "
+                  << (u_tri3 < 0.9 * reference_low ? "yes" : "no") << std::endl;
+      }
+    catch (const std::exception &exception)
+      {
+        std::cerr << exception.what() << std::endl;
+        return 1;
+      }
+    return 0;
+  }
+
   /// Column @p name of history.csv in @p folder.
   inline std::vector<double>
   history_column(const std::string &folder, const std::string &name)

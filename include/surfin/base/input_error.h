@@ -57,6 +57,14 @@ namespace surfin
   }
 
   /**
+   * prm.get_double(@p name) of the current subsection; an InputError unless
+   * it is > 0 (Patterns::Double has no strict lower bound, so 0 passes the
+   * pattern and is caught here).
+   */
+  double
+  get_positive_double(dealii::ParameterHandler &prm, const std::string &name);
+
+  /**
    * Run @p action inside subsection @p name of @p prm (nested names
    * separated by '/'); an InputError thrown by it gets the subsection path
    * prepended to its parameter name.

@@ -13,6 +13,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <surfin/remeshing/alpha_shape_mesher.h>
+#include <surfin/remeshing/point_adaptivity.h>
 #include <surfin/solid/element_kernel.h>
 #include <surfin/solid/scene.h>
 #include <surfin/transfer/state_transfer.h>
@@ -52,8 +53,9 @@ namespace surfin
       bool         verbose_newton        = false;
       bool         velocity_predictor    = false;
       // Remeshing and transfer.
-      remeshing::AlphaShapeParameters alpha_shape;
-      transfer::TransferParameters    transfer;
+      remeshing::AlphaShapeParameters      alpha_shape;
+      remeshing::PointAdaptivityParameters point_adaptivity;
+      transfer::TransferParameters         transfer;
       // Output and restart.
       std::string  output_directory = "output";
       unsigned int vtu_every        = 1;
@@ -228,10 +230,21 @@ namespace surfin
       }
       /// The mesh of the moved points with the state on it: PFEM regenerates
       /// it (constrained Delaunay + alpha shape) and transfers the history;
-      /// FEM keeps the connectivity. Returns the number of cells not present
-      /// in the previous mesh.
-      unsigned int
+      /// FEM keeps the connectivity. With point adaptivity, points are
+      /// inserted and removed first (Algorithm 1).
+      struct RemeshStatistics
+      {
+        /// Cells not present in the previous mesh.
+        unsigned int n_changed_cells = 0;
+        unsigned int n_inserted      = 0;
+        unsigned int n_removed       = 0;
+      };
+      RemeshStatistics
       remesh();
+      /// The smoothed plastic strain per point of the accepted step (4.3.1),
+      /// empty for a hyperelastic material.
+      std::vector<double>
+      nodal_plastic_strain() const;
       /// Positions of the quadrature points, moved by @p displacement if given.
       std::vector<dealii::Point<2>>
       quadrature_points(const dealii::Vector<double> *displacement) const;

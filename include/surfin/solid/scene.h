@@ -38,6 +38,18 @@ namespace surfin
     class Scene
     {
     public:
+      /// Boundary tags of the scenes' points (bits of
+      /// PointCloud::boundary_tags).
+      enum Tag : std::uint8_t
+      {
+        left    = 1u << 0,
+        right   = 1u << 1,
+        bottom  = 1u << 2,
+        top     = 1u << 3,
+        loaded  = 1u << 4,
+        monitor = 1u << 5
+      };
+
       virtual ~Scene() = default;
 
       /// Read and check the scene's own parameters.
@@ -73,16 +85,6 @@ namespace surfin
     class RectangleBlock : public Scene
     {
     public:
-      enum Tag : std::uint8_t
-      {
-        left    = 1u << 0,
-        right   = 1u << 1,
-        bottom  = 1u << 2,
-        top     = 1u << 3,
-        loaded  = 1u << 4,
-        monitor = 1u << 5
-      };
-
       /// Declares subsections "geometry" and "boundary conditions".
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -139,15 +141,6 @@ namespace surfin
     class CooksMembrane : public Scene
     {
     public:
-      enum Tag : std::uint8_t
-      {
-        left    = 1u << 0,
-        right   = 1u << 1,
-        bottom  = 1u << 2,
-        top     = 1u << 3,
-        monitor = 1u << 4
-      };
-
       /// Declares subsection "Cook's membrane".
       static void
       declare_parameters(dealii::ParameterHandler &prm);
