@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Command (a) of README: install what is missing, build, run the main job
-# (both rubber-block benchmarks of thesis section 4.1.3) and plot the results.
+# (both rubber-block benchmarks of thesis section 4.1.3 and the elastoplastic Cook's membrane of
+# section 4.5.1) and plot the results.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/contrib/install_dependencies.sh"
 bash "$root/contrib/build.sh"
 cd "$root"
-for scene in highly_constrained_block moderately_constrained_block; do
+for scene in highly_constrained_block moderately_constrained_block cooks_membrane_thesis; do
   echo "=== $scene ==="
   # A scene that stops early (see doc/benchmarks.md) still leaves its output.
   if ! ./build/bin/asperity_shearing "parameter_files/asperity_shearing/$scene.prm" --output "output/$scene"; then

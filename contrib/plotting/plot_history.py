@@ -4,6 +4,7 @@
 Usage: plot_history.py OUTPUT_DIR [OUTPUT_DIR ...] (several runs are overlaid;
 the PNG goes into the first folder)."""
 import csv
+import json
 import os
 import sys
 
@@ -19,7 +20,20 @@ def read(folder):
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else None
 
 
+def parameter(folder, path, default):
+    """A parameter (path of subsection names) of a run, from its parameters.json."""
+    try:
+        with open(os.path.join(folder, "parameters.json")) as f:
+            entry = json.load(f)
+        for name in path:
+            entry = entry[name]
+        return entry["value"]
+    except (OSError, KeyError, ValueError):
+        return default
+
+
 def main(folders):
+    cook = parameter(folders[0], ["scene", "type"], "") == "Cook's membrane"
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for folder in folders:
         data = read(folder)
@@ -27,12 +41,21 @@ def main(folders):
             continue
         label = os.path.basename(os.path.normpath(folder))
         axes[0].plot(data["load_factor"], [-f for f in data["reaction_force_y"]], label=label)
-        axes[1].plot(data["time"], data["monitor_uy"], label=label)
+        if cook:
+            total = float(parameter(folder, ["Cook's membrane", "total load"], "1"))
+            axes[1].plot(data["monitor_uy"], [total * f for f in data["load_factor"]], label=label)
+        else:
+            axes[1].plot(data["time"], data["monitor_uy"], label=label)
         axes[2].plot(data["step"], data["newton_iterations"], ".", label=label)
     axes[0].set_xlabel("load factor")
-    axes[0].set_ylabel("-F_y on the loaded edge [N/mm]")
-    axes[1].set_xlabel("time")
-    axes[1].set_ylabel("u_y of the top-left point [mm]")
+    if cook:
+        axes[0].set_ylabel("-F_y on the clamped edge [N/mm]")
+        axes[1].set_xlabel("u_y of the tip (48, 60) [mm]")
+        axes[1].set_ylabel("load on the right edge [N/mm]")
+    else:
+        axes[0].set_ylabel("-F_y on the loaded edge [N/mm]")
+        axes[1].set_xlabel("time")
+        axes[1].set_ylabel("u_y of the top-left point [mm]")
     axes[2].set_xlabel("step")
     axes[2].set_ylabel("Newton iterations")
     for ax in axes:
