@@ -314,6 +314,7 @@ namespace surfin
       if (with_matrix)
         system_matrix = 0;
       system_rhs = 0;
+      internal_forces.reinit(dof_handler.n_dofs());
 
       const unsigned int n = fe->n_dofs_per_cell();
       FullMatrix<double> cell_matrix(n, n);
@@ -330,6 +331,8 @@ namespace surfin
                          dt,
                          cell_residual,
                          with_matrix ? &cell_matrix : nullptr);
+        for (unsigned int i = 0; i < n; ++i)
+          internal_forces[dofs[i]] += cell_residual[i];
         cell_residual *= -1.0;
         if (with_matrix)
           constraints.distribute_local_to_global(
@@ -471,26 +474,12 @@ namespace surfin
 
 
     double
-    PFEMSolid::reaction_force()
+    PFEMSolid::reaction_force() const
     {
       // The internal (and inertia) forces at the loaded dofs, without the
-      // constraints: what the support exerts on the body.
-      using namespace dealii;
-      Vector<double> residual(dof_handler.n_dofs());
-      Vector<double> cell_residual(fe->n_dofs_per_cell());
-      for_each_cell(
-        [&](const FEValues<2> &fe_values, const LocalValues &local) {
-          kernel->assemble(fe_values,
-                           local.history,
-                           local.d,
-                           local.d_old,
-                           local.velocity,
-                           current_dt,
-                           cell_residual,
-                           nullptr);
-          for (unsigned int i = 0; i < local.dofs.size(); ++i)
-            residual[local.dofs[i]] += cell_residual[i];
-        });
+      // constraints, of the last assembly (the converged Newton iterate):
+      // what the support exerts on the body.
+      dealii::Vector<double> residual = internal_forces;
       // TRI6: what a mid-edge node tied by (4.1) carries goes half to each
       // corner, as in the condensed system.
       for (const auto &[mid, a, b] : midpoint_constraints)
@@ -799,9 +788,10 @@ namespace surfin
     {
       // eps_p of the accepted step waits in old_states (scalar 0 of a
       // plastic material), one value per quadrature point of the previous
-      // mesh; cells are averaged over their (equally weighted) points.
+      // mesh; cells are averaged over their (equally weighted) points. A
+      // hyperelastic material has eps_p = 0 everywhere.
       if (old_states.n_scalars() == 0)
-        return {};
+        return std::vector<double>(state->cloud.size(), 0.0);
       const unsigned int  n_q = quadrature.size();
       std::vector<double> cell_values(state->mesh.cells.size(), 0.0);
       for (std::size_t c = 0; c < cell_values.size(); ++c)

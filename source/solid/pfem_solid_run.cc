@@ -179,7 +179,6 @@ namespace surfin
           const double target =
             std::min(state->time + state->dt, state->next_output_time);
           const double dt = target - state->time;
-          current_dt      = dt;
           try
             {
               const unsigned int iterations = solve_step(target, dt);

@@ -155,6 +155,9 @@ namespace surfin
       dealii::SparsityPattern              sparsity_pattern;
       dealii::SparseMatrix<double>         system_matrix;
       dealii::Vector<double>               system_rhs;
+      /// The element residuals of the last assembly summed without the
+      /// constraints (internal and inertia forces per dof).
+      dealii::Vector<double> internal_forces;
       /// Dof of component c at point p (invalid where p is in no cell).
       std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
       /// Vertical dofs of the loaded points, whose reactions are summed.
@@ -174,7 +177,6 @@ namespace surfin
       /// History at the old quadrature points of the step just accepted,
       /// waiting for the transfer to the new mesh (PFEM).
       transfer::QuadratureStates old_states;
-      double                     current_dt = 1.0;
 
       /// A cell's dofs, the local values of the unknowns now and at t_n and
       /// of the velocity, and its quadrature-point history.
@@ -242,7 +244,7 @@ namespace surfin
       RemeshStatistics
       remesh();
       /// The smoothed plastic strain per point of the accepted step (4.3.1),
-      /// empty for a hyperelastic material.
+      /// zero for a hyperelastic material.
       std::vector<double>
       nodal_plastic_strain() const;
       /// Positions of the quadrature points, moved by @p displacement if given.
@@ -253,8 +255,10 @@ namespace surfin
       void
       nodal_to_dofs(const std::vector<remeshing::Vector2> &values,
                     dealii::Vector<double>                &vector) const;
+      /// Vertical reaction on the reaction dofs at the converged solution
+      /// (from the last assembly of solve_step()).
       double
-      reaction_force();
+      reaction_force() const;
       double
       monitor_displacement() const;
       void
