@@ -3,6 +3,8 @@
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparse_direct.h>
 #include <deal.II/numerics/data_out.h>
 
@@ -368,6 +370,12 @@ namespace surfin
     {
       std::array<double, 2>  reference = {{0.0, 0.0}}, previous = reference;
       dealii::Vector<double> delta(dof_handler.n_dofs());
+      // The LU factors of the step's first tangent; later iterations of the
+      // step solve with GMRES preconditioned by them (the tangent changes
+      // little within a step), and refactorise only if GMRES stalls. Each
+      // step starts afresh, so a resumed run repeats an uninterrupted one.
+      dealii::SparseDirectUMFPACK factorization;
+      bool                        factorized = false;
       // Start from the motion of the last step continued over dt.
       if (parameters.velocity_predictor)
         for (unsigned int i = 0; i < delta.size(); ++i)
@@ -449,17 +457,53 @@ namespace surfin
             break;
 
           {
-            dealii::TimerOutput::Scope  timer(computing_timer, "solve");
-            dealii::SparseDirectUMFPACK direct_solver;
-            try
+            dealii::TimerOutput::Scope timer(computing_timer, "solve");
+            bool                       solved = false;
+            if (factorized)
               {
-                direct_solver.factorize(system_matrix);
+                dealii::SolverControl control(parameters.gmres_iterations,
+                                              parameters.gmres_tolerance *
+                                                system_rhs.l2_norm(),
+                                              false,
+                                              false);
+                dealii::SolverGMRES<dealii::Vector<double>> gmres(
+                  control,
+                  dealii::SolverGMRES<dealii::Vector<double>>::AdditionalData(
+                    parameters.gmres_iterations + 2));
+                delta = 0;
+                try
+                  {
+                    gmres.solve(system_matrix,
+                                delta,
+                                system_rhs,
+                                factorization);
+                    solved = true;
+                    if (parameters.verbose_newton)
+                      std::cout << "    GMRES with reused LU: "
+                                << control.last_step() << " iterations"
+                                << std::endl;
+                  }
+                catch (const dealii::SolverControl::NoConvergence &)
+                  {
+                    if (parameters.verbose_newton)
+                      std::cout << "    GMRES with reused LU stalled, "
+                                   "refactorising"
+                                << std::endl;
+                  }
               }
-            catch (const std::exception &)
+            if (!solved)
               {
-                throw StepFailure("the tangent matrix is singular");
+                try
+                  {
+                    factorization.factorize(system_matrix);
+                  }
+                catch (const std::exception &)
+                  {
+                    throw StepFailure("the tangent matrix is singular");
+                  }
+                factorization.vmult(delta, system_rhs);
+                factorized = true;
               }
-            direct_solver.vmult(delta, system_rhs);
           }
           constraints.distribute(delta);
           state->solution += delta;

@@ -123,6 +123,21 @@ namespace surfin
           "iterations where the predicted field violates near "
           "incompressibility in a pure displacement element (TRI6 in the "
           "highly constrained block: 3 -> 5).");
+        prm.declare_entry(
+          "reuse iterations",
+          "10",
+          Patterns::Integer(0),
+          "After the first Newton iteration of a step, solve with GMRES "
+          "preconditioned by the LU factors of the step's first tangent, "
+          "with at most this many iterations; if that does not reach the "
+          "reuse tolerance, factorise the current tangent. 0: factorise in "
+          "every iteration.");
+        prm.declare_entry("reuse tolerance",
+                          "1e-10",
+                          Patterns::Double(0),
+                          "Relative residual of the GMRES solve with reused "
+                          "LU factors (small enough to keep Newton's "
+                          "quadratic convergence).");
         prm.declare_entry("verbose",
                           "false",
                           Patterns::Bool(),
@@ -242,6 +257,8 @@ namespace surfin
         absolute_tolerance    = prm.get_double("absolute tolerance");
         verbose_newton        = prm.get_bool("verbose");
         velocity_predictor    = prm.get_bool("predictor");
+        gmres_iterations      = prm.get_integer("reuse iterations");
+        gmres_tolerance       = prm.get_double("reuse tolerance");
       });
 
       in_subsection(prm, "remeshing", [&]() {

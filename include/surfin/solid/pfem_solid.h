@@ -52,6 +52,8 @@ namespace surfin
       double       absolute_tolerance    = 1e-11;
       bool         verbose_newton        = false;
       bool         velocity_predictor    = false;
+      unsigned int gmres_iterations      = 10;
+      double       gmres_tolerance       = 1e-10;
       // Remeshing and transfer.
       remeshing::AlphaShapeParameters      alpha_shape;
       remeshing::PointAdaptivityParameters point_adaptivity;
