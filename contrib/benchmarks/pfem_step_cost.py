@@ -70,7 +70,7 @@ def main():
         f.write(f"Moderately constrained block, PFEM, BTM-ISO2, first {options.steps} steps "
                 f"(dt = 0.01 ms), Release, one core (taskset), all runs in one invocation, the fastest of {options.repeat} runs per case. "
                 "Milliseconds per step; Newton = iterations per step. 'total' is the whole "
-                "time loop (includes the reaction-force evaluation and bookkeeping).\n\n")
+                "time loop (includes the history update, the point motion and bookkeeping).\n\n")
         f.write("| grid | element | Newton | remeshing | transfer | assembly | solve | total | (remesh+transfer)/total |\n")
         f.write("|---|---|---|---|---|---|---|---|---|\n")
         for r in rows:
