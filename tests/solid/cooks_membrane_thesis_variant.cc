@@ -3,7 +3,9 @@
 // the end as PFEM with each element, and P1P1 with alpha_s^phi = 2 and = K/10.
 // The thesis (figure 4.24) reports TRI3 as the stiffest, TRI6 slightly
 // softer than P1P1, and no visible influence of alpha_s^phi; the order of the
-// tip displacements is checked, the values are printed to 3 digits.
+// tip displacements is checked, the values are printed to 3 digits. P1P1 PFEM,
+// whose remeshes change the connectivity and so transfer (F~, F_p, eps_p) by
+// interpolation, must stay within 1 % of P1P1 FEM (no transfer).
 #include "solid_test_tools.h"
 
 #include <map>
@@ -32,6 +34,22 @@ main()
                     << std::round(summary.final_monitor_uy * 100) / 100
                     << std::endl;
         }
+      const auto fem = test_tools::run_scene("cooks_membrane_thesis",
+                                             {"output/directory=P1P1-FEM",
+                                              "output/vtu every=0",
+                                              "discretisation/method=FEM"});
+      const auto changed =
+        test_tools::history_column("P1P1", "n_changed_elements");
+      unsigned int n_remeshes_with_changes = 0;
+      for (const double n : changed)
+        n_remeshes_with_changes += n > 0;
+      std::cout << "P1P1 PFEM steps whose remesh changed cells: "
+                << (n_remeshes_with_changes > 10 ? "more than 10" : "few")
+                << "; PFEM within 1 % of FEM: "
+                << (std::abs(tip["P1P1"] / fem.final_monitor_uy - 1) < 0.01
+                      ? "yes"
+                      : "no")
+                << std::endl;
       std::cout << "TRI3 stiffest: "
                 << (tip["TRI3"] < tip["P1P1"] && tip["TRI3"] < tip["TRI6"]
                       ? "yes"
