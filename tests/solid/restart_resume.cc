@@ -1,57 +1,89 @@
 // A run interrupted and resumed from its restart file continues bit for bit:
-// same history.csv, same final point positions as the uninterrupted run.
-// Moderately constrained block, 16x16, P1P1 with BTM-ISO2 and large load
+// same history.csv, same final state (restart file) as the uninterrupted run.
+// (1) Moderately constrained block, 16x16, P1P1 with BTM-ISO2 and large load
 // steps so that the mesh connectivity changes and the transfer acts.
+// (2) The thesis' elastoplastic Cook's membrane, P1P1 PFEM with point
+// insertion: the plastic history (F_p, eps_p) and a point cloud that grows
+// after the interruption.
 #include "solid_test_tools.h"
 
 #include <cstring>
+
+namespace
+{
+  void
+  check(const std::string              &scene,
+        const std::vector<std::string> &common,
+        const unsigned int              n_steps,
+        const unsigned int              n_first)
+  {
+    auto with = [&](std::vector<std::string> extra) {
+      extra.insert(extra.begin(), common.begin(), common.end());
+      return extra;
+    };
+    test_tools::run_scene(scene,
+                          with({"output/directory=" + scene + "-uninterrupted",
+                                "time/stop after steps=" +
+                                  std::to_string(n_steps)}));
+    test_tools::run_scene(scene,
+                          with({"output/directory=" + scene + "-interrupted",
+                                "time/stop after steps=" +
+                                  std::to_string(n_first)}));
+    test_tools::run_scene(scene,
+                          with({"output/directory=" + scene + "-interrupted",
+                                "time/stop after steps=" +
+                                  std::to_string(n_steps - n_first),
+                                "restart/resume=true"}));
+
+    const std::string a =
+      test_tools::file_content(scene + "-uninterrupted/history.csv");
+    const std::string b =
+      test_tools::file_content(scene + "-interrupted/history.csv");
+    const auto changed = test_tools::history_column(scene + "-uninterrupted",
+                                                    "n_changed_elements");
+    const auto inserted =
+      test_tools::history_column(scene + "-uninterrupted", "n_points_inserted");
+    double changes = 0, insertions_after = 0;
+    for (const double c : changed)
+      changes += c;
+    for (std::size_t i = n_first; i < inserted.size(); ++i)
+      insertions_after += inserted[i];
+    std::cout << scene << ": steps " << changed.size() << std::endl;
+    std::cout << "  connectivity changed on the way: "
+              << (changes > 0 ? "yes" : "no") << std::endl;
+    std::cout << "  points inserted after the interruption: "
+              << (insertions_after > 0 ? "yes" : "no") << std::endl;
+    std::cout << "  history.csv identical: " << (a == b ? "yes" : "no")
+              << std::endl;
+    const std::string ra =
+      test_tools::file_content(scene + "-uninterrupted/restart.bin");
+    const std::string rb =
+      test_tools::file_content(scene + "-interrupted/restart.bin");
+    std::cout << "  final restart files (all state) identical: "
+              << (!ra.empty() && ra == rb ? "yes" : "no") << std::endl;
+  }
+} // namespace
 
 int
 main()
 {
   try
     {
-      const std::string              scene  = "moderately_constrained_block";
-      const std::vector<std::string> common = {"geometry/columns=16",
-                                               "geometry/rows=16",
-                                               "time/output interval=0.2",
-                                               "time/initial time step=0.2",
-                                               "output/vtu every=0"};
-      auto with = [&](std::vector<std::string> extra) {
-        extra.insert(extra.begin(), common.begin(), common.end());
-        return extra;
-      };
-
-      test_tools::run_scene(scene,
-                            with({"output/directory=uninterrupted",
-                                  "time/stop after steps=8"}));
-      test_tools::run_scene(scene,
-                            with({"output/directory=interrupted",
-                                  "time/stop after steps=4"}));
-      test_tools::run_scene(scene,
-                            with({"output/directory=interrupted",
-                                  "time/stop after steps=4",
-                                  "restart/resume=true"}));
-
-      const std::string a =
-        test_tools::file_content("uninterrupted/history.csv");
-      const std::string b = test_tools::file_content("interrupted/history.csv");
-      const auto        changed =
-        test_tools::history_column("uninterrupted", "n_changed_elements");
-      double changes = 0;
-      for (const double c : changed)
-        changes += c;
-      std::cout << "steps: " << changed.size() << std::endl;
-      std::cout << "connectivity changed on the way: "
-                << (changes > 0 ? "yes" : "no") << std::endl;
-      std::cout << "history.csv identical: " << (a == b ? "yes" : "no")
-                << std::endl;
-      const std::string ra =
-        test_tools::file_content("uninterrupted/restart.bin");
-      const std::string rb =
-        test_tools::file_content("interrupted/restart.bin");
-      std::cout << "final restart files (all state) identical: "
-                << (!ra.empty() && ra == rb ? "yes" : "no") << std::endl;
+      check("moderately_constrained_block",
+            {"geometry/columns=16",
+             "geometry/rows=16",
+             "time/output interval=0.2",
+             "time/initial time step=0.2",
+             "output/vtu every=0"},
+            8,
+            4);
+      check("cooks_membrane_thesis",
+            {"output/vtu every=0",
+             "point adaptivity/enable=true",
+             "point adaptivity/insertion radius=plastic strain",
+             "point adaptivity/l_seed=2.5"},
+            95,
+            85);
     }
   catch (const std::exception &exception)
     {
