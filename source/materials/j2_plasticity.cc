@@ -63,10 +63,11 @@ namespace surfin
 
       /**
        * exp(A) by scaling and squaring: the Taylor series of B = A / 2^m with
-       * ||B|| <= 1/2, summed until a term is below 1e-17 (at most 30 terms),
-       * then squared m times. Plastic increments of a step are small, so
-       * that usually m = 0 and a few terms suffice. Only arithmetic, so it
-       * carries Sacado derivatives exactly.
+       * ||B|| <= 1/2, summed until a term is below 1e-17 ||B|| (so that the
+       * derivative is converged as well as the value; the linear term is
+       * always included), then squared m times. Plastic increments of a step
+       * are small, so that usually m = 0 and a few terms suffice. Only
+       * arithmetic, so it carries Sacado derivatives exactly.
        */
       template <typename Number>
       Tensor<2, 3, Number>
@@ -76,20 +77,68 @@ namespace surfin
         unsigned int m    = 0;
         while (norm / std::ldexp(1.0, m) > 0.5)
           ++m;
-        const Tensor<2, 3, Number> B = A / std::ldexp(1.0, m);
+        const double               scaled_norm = norm / std::ldexp(1.0, m);
+        const Tensor<2, 3, Number> B           = A / std::ldexp(1.0, m);
         Tensor<2, 3, Number>       E(
           Tensor<2, 3>(dealii::unit_symmetric_tensor<3>()));
-        Tensor<2, 3, Number> term      = B;
-        double               term_norm = norm / std::ldexp(1.0, m);
-        for (unsigned int k = 2; k <= 30 && term_norm > 1e-17; ++k)
+        E += B;
+        Tensor<2, 3, Number> term = B;
+        for (unsigned int k = 2; k <= 30; ++k)
           {
+            term = (term * B) / double(k);
             E += term;
-            term      = (term * B) / double(k);
-            term_norm = std::sqrt(value_of(scalar_product(term, term)));
+            if (std::sqrt(value_of(scalar_product(term, term))) <=
+                1e-17 * scaled_norm)
+              break;
           }
         for (unsigned int s = 0; s < m; ++s)
           E = E * E;
         return E;
+      }
+
+      /**
+       * Solve A X = B in place (B becomes X) by Gaussian elimination with
+       * partial pivoting; a (numerically) singular A is a failed return
+       * map, not an abort.
+       */
+      void
+      solve_in_place(dealii::FullMatrix<double> &A,
+                     dealii::FullMatrix<double> &B)
+      {
+        const unsigned int n = A.m();
+        for (unsigned int c = 0; c < n; ++c)
+          {
+            unsigned int pivot = c;
+            for (unsigned int r = c + 1; r < n; ++r)
+              if (std::abs(A(r, c)) > std::abs(A(pivot, c)))
+                pivot = r;
+            if (!(std::abs(A(pivot, c)) > 1e-300))
+              throw ReturnMappingFailure(
+                "the Jacobian of the J2 return map is singular");
+            if (pivot != c)
+              {
+                for (unsigned int j = 0; j < n; ++j)
+                  std::swap(A(c, j), A(pivot, j));
+                for (unsigned int j = 0; j < B.n(); ++j)
+                  std::swap(B(c, j), B(pivot, j));
+              }
+            for (unsigned int r = c + 1; r < n; ++r)
+              {
+                const double factor = A(r, c) / A(c, c);
+                for (unsigned int j = c; j < n; ++j)
+                  A(r, j) -= factor * A(c, j);
+                for (unsigned int j = 0; j < B.n(); ++j)
+                  B(r, j) -= factor * B(c, j);
+              }
+          }
+        for (unsigned int c = n; c-- > 0;)
+          for (unsigned int j = 0; j < B.n(); ++j)
+            {
+              double value = B(c, j);
+              for (unsigned int k = c + 1; k < n; ++k)
+                value -= A(c, k) * B(k, j);
+              B(c, j) = value / A(c, c);
+            }
       }
 
       template <typename Number>
@@ -101,6 +150,22 @@ namespace surfin
         for (unsigned int i = 0; i < 3; ++i)
           dev[i][i] -= mean;
         return dev;
+      }
+
+      /// Value and derivative of an AD stress: P and A_iJkL = dP_iJ/dF_kL.
+      void
+      extract(const Tensor<2, 3, Sacado::Fad::SFad<double, 9>> &P_ad,
+              Tensor<2, 3>                                     &P,
+              Tensor<4, 3>                                     &A)
+      {
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int J = 0; J < 3; ++J)
+            {
+              P[i][J] = P_ad[i][J].val();
+              for (unsigned int k = 0; k < 3; ++k)
+                for (unsigned int L = 0; L < 3; ++L)
+                  A[i][J][k][L] = P_ad[i][J].dx(3 * k + L);
+            }
       }
     } // namespace
 
@@ -138,7 +203,7 @@ namespace surfin
       prm.declare_entry("saturation yield stress",
                         "1",
                         dealii::Patterns::Double(),
-                        "s_inf of the saturation law (MPa). > 0.");
+                        "s_inf of the saturation law (MPa). >= s0.");
       prm.declare_entry("saturation rate",
                         "0",
                         dealii::Patterns::Double(),
@@ -201,6 +266,10 @@ namespace surfin
           require_parameter(saturation_rate >= 0,
                             "saturation rate",
                             "must be >= 0");
+          require_parameter(saturation_stress >= initial_yield_stress,
+                            "saturation yield stress",
+                            "must be >= the initial yield stress (softening "
+                            "is not supported)");
         }
     }
 
@@ -304,38 +373,32 @@ namespace surfin
     {
       using AD9 = Sacado::Fad::SFad<double, 9>;
 
-      const double trial = yield_function(F, old);
-      // Relative tolerance on the yield function: below it the step is
-      // elastic, so that round-off at a converged plastic state does not
-      // trigger a vanishing plastic step.
-      const double yield_tolerance =
-        1e-12 * hardening_law.yield_stress(old.eps_p);
-      if (trial <= yield_tolerance)
-        {
-          updated = old;
-          if (!A)
+      // The elastic step: F_p and eps_p stay, P and its derivative at
+      // fixed F_p.
+      const auto elastic_step = [&]() {
+        updated = old;
+        if (!A)
+          {
+            P = piola_stress_of(F, old.F_p);
+            return false;
+          }
+        Tensor<2, 3, AD9> F_ad, F_p_ad;
+        for (unsigned int k = 0; k < 3; ++k)
+          for (unsigned int L = 0; L < 3; ++L)
             {
-              P = piola_stress_of(F, old.F_p);
-              return false;
+              F_ad[k][L]   = AD9(9, 3 * k + L, F[k][L]);
+              F_p_ad[k][L] = old.F_p[k][L];
             }
-          Tensor<2, 3, AD9> F_ad, F_p_ad;
-          for (unsigned int k = 0; k < 3; ++k)
-            for (unsigned int L = 0; L < 3; ++L)
-              {
-                F_ad[k][L]   = AD9(9, 3 * k + L, F[k][L]);
-                F_p_ad[k][L] = old.F_p[k][L];
-              }
-          const Tensor<2, 3, AD9> P_ad = piola_stress_of(F_ad, F_p_ad);
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int J = 0; J < 3; ++J)
-              {
-                P[i][J] = P_ad[i][J].val();
-                for (unsigned int k = 0; k < 3; ++k)
-                  for (unsigned int L = 0; L < 3; ++L)
-                    (*A)[i][J][k][L] = P_ad[i][J].dx(3 * k + L);
-              }
-          return false;
-        }
+        extract(piola_stress_of(F_ad, F_p_ad), P, *A);
+        return false;
+      };
+
+      // Below this the trial state counts as elastic: the round-off of a
+      // converged plastic state (|Phi| about 1e-13 mu) must not start a
+      // vanishing plastic step.
+      const double trial = yield_function(F, old);
+      if (trial <= 1e-10 * std::max(hardening_law.yield_stress(old.eps_p), mu))
+        return elastic_step();
 
       // Start from the radial return estimate with the trial direction.
       using AD10 = Sacado::Fad::SFad<double, n_local>;
@@ -355,13 +418,17 @@ namespace surfin
         x[9] = delta_eps;
       }
 
+      // Newton; R_F carries the round-off of |F_p,n|, so the tolerance is
+      // relative to it, and a residual that stops falling at its
+      // round-off floor counts as converged.
+      const double               scale = std::max(1.0, old.F_p.norm());
       const Tensor<2, 3, AD10>   F_10(F);
       dealii::FullMatrix<double> jacobian(n_local, n_local);
-      dealii::Vector<double>     r(n_local), dx(n_local);
+      dealii::FullMatrix<double> correction(n_local, 1);
       std::array<AD10, n_local>  x_ad, residual;
-      bool                       converged = false;
-      for (unsigned int iteration = 0; iteration < 25 && !converged;
-           ++iteration)
+      bool                       converged     = false;
+      double                     previous_norm = 0;
+      for (unsigned int iteration = 0; iteration < 25; ++iteration)
         {
           for (unsigned int i = 0; i < n_local; ++i)
             x_ad[i] = AD10(n_local, i, x[i]);
@@ -369,26 +436,33 @@ namespace surfin
           double norm = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              r[i] = -residual[i].val();
-              norm += r[i] * r[i];
+              correction(i, 0) = -residual[i].val();
+              norm += correction(i, 0) * correction(i, 0);
               for (unsigned int j = 0; j < n_local; ++j)
                 jacobian(i, j) = residual[i].dx(j);
             }
+          norm = std::sqrt(norm);
           if (!std::isfinite(norm))
             break;
-          if (std::sqrt(norm) < 1e-13)
+          if (norm < 1e-13 * scale || (iteration > 2 && norm < 1e-9 * scale &&
+                                       norm > 0.5 * previous_norm))
             {
               converged = true;
               break;
             }
-          jacobian.gauss_jordan();
-          jacobian.vmult(dx, r);
+          previous_norm                      = norm;
+          dealii::FullMatrix<double> factors = jacobian;
+          solve_in_place(factors, correction);
           for (unsigned int i = 0; i < n_local; ++i)
-            x[i] += dx[i];
+            x[i] += correction(i, 0);
         }
-      if (!converged || !(x[9] > 0.0))
+      if (!converged)
         throw ReturnMappingFailure(
           "the return map of the J2 plasticity did not converge");
+      // A trial state just above the yield limit can converge to a
+      // vanishing (round-off) plastic step: that step is elastic.
+      if (!(x[9] > 0.0))
+        return elastic_step();
 
       for (unsigned int i = 0; i < 9; ++i)
         updated.F_p[i / 3][i % 3] = x[i];
@@ -411,12 +485,11 @@ namespace surfin
         for (unsigned int L = 0; L < 3; ++L)
           F_9[k][L] = AD9(9, 3 * k + L, F[k][L]);
       local_residual(F_9, x_9.data(), old, residual_9.data());
-      dealii::FullMatrix<double> dR_dF(n_local, 9), dx_dF(n_local, 9);
+      dealii::FullMatrix<double> dx_dF(n_local, 9);
       for (unsigned int i = 0; i < n_local; ++i)
         for (unsigned int j = 0; j < 9; ++j)
-          dR_dF(i, j) = -residual_9[i].dx(j);
-      jacobian.gauss_jordan();
-      jacobian.mmult(dx_dF, dR_dF);
+          dx_dF(i, j) = -residual_9[i].dx(j);
+      solve_in_place(jacobian, dx_dF);
 
       // (4.65): P(F, F_p(F)) differentiated along F with F_p linearised.
       Tensor<2, 3, AD9> F_ad, F_p_ad;
@@ -428,15 +501,7 @@ namespace surfin
             for (unsigned int j = 0; j < 9; ++j)
               F_p_ad[k][L].fastAccessDx(j) = dx_dF(3 * k + L, j);
           }
-      const Tensor<2, 3, AD9> P_ad = piola_stress_of(F_ad, F_p_ad);
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int J = 0; J < 3; ++J)
-          {
-            P[i][J] = P_ad[i][J].val();
-            for (unsigned int k = 0; k < 3; ++k)
-              for (unsigned int L = 0; L < 3; ++L)
-                (*A)[i][J][k][L] = P_ad[i][J].dx(3 * k + L);
-          }
+      extract(piola_stress_of(F_ad, F_p_ad), P, *A);
       return true;
     }
   } // namespace materials

@@ -85,5 +85,15 @@ namespace surfin
       if (updated)
         *updated = old;
     }
+
+
+    dealii::Tensor<2, 3>
+    SolidMaterial::piola_stress(const dealii::Tensor<2, 3> &F,
+                                const PlasticState         &state) const
+    {
+      if (plasticity)
+        return plasticity->piola_stress(F, state);
+      return hyperelastic.piola_stress(F);
+    }
   } // namespace materials
 } // namespace surfin

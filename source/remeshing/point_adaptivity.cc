@@ -165,7 +165,10 @@ namespace surfin
         Patterns::List(Patterns::Double()),
         "Breakpoints (strictly increasing equivalent plastic strains) of the "
         "piecewise linear alpha_ins(eps_p) of (4.48), thesis Fig. 4.16; "
-        "alpha_ins is constant before the first and after the last one.");
+        "alpha_ins is constant before the first and after the last one. "
+        "eps_p is the von Mises equivalent plastic strain of the J2 "
+        "plasticity (the thesis' hardening variable k of (4.54) is "
+        "sqrt(3/2) eps_p).");
       prm.declare_entry(
         "alpha_ins values",
         to_text(defaults.alpha_ins_values),

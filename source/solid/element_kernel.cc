@@ -296,10 +296,11 @@ namespace surfin
       for (unsigned int q = 0; q < fe_values.n_quadrature_points; ++q)
         {
           kinematics(fe_values, q, history[q], d, k);
-          const Tensor<2, 3>      F_stress = material_deformation(k);
-          Tensor<2, 3>            P;
-          materials::PlasticState state;
-          material_stress(F_stress, history[q], P, nullptr, &state);
+          // The stored history as it is: output shows the accepted state
+          // and cannot fail on a return map.
+          const Tensor<2, 3> F_stress = material_deformation(k);
+          const Tensor<2, 3> P =
+            settings_.material.piola_stress(F_stress, history[q].plastic);
           const Tensor<2, 3> sigma =
             P * transpose(F_stress) / determinant(F_stress);
           const double mean = trace(sigma) / 3.0;
@@ -311,7 +312,7 @@ namespace surfin
           result.pressure += -mean * dV;
           result.J += k.J * dV;
           result.von_mises += std::sqrt(1.5 * scalar_product(dev, dev)) * dV;
-          result.plastic_strain += state.eps_p * dV;
+          result.plastic_strain += history[q].plastic.eps_p * dV;
         }
       result.pressure /= volume;
       result.J /= volume;

@@ -459,7 +459,7 @@ namespace surfin
           {
             dealii::TimerOutput::Scope timer(computing_timer, "solve");
             bool                       solved = false;
-            if (factorized)
+            if (factorized && parameters.gmres_iterations > 0)
               {
                 dealii::SolverControl control(parameters.gmres_iterations,
                                               parameters.gmres_tolerance *
@@ -468,8 +468,10 @@ namespace surfin
                                               false);
                 dealii::SolverGMRES<dealii::Vector<double>> gmres(
                   control,
+                  // Right preconditioning: the convergence test sees the
+                  // true residual, in force units like the tolerance.
                   dealii::SolverGMRES<dealii::Vector<double>>::AdditionalData(
-                    parameters.gmres_iterations + 2));
+                    parameters.gmres_iterations + 2, true));
                 delta = 0;
                 try
                   {
@@ -479,9 +481,9 @@ namespace surfin
                                 factorization);
                     solved = true;
                     if (parameters.verbose_newton)
-                      std::cout << "    GMRES with reused LU: "
-                                << control.last_step() << " iterations"
-                                << std::endl;
+                      std::cout
+                        << "    GMRES with reused LU: " << control.last_step()
+                        << " iterations" << std::endl;
                   }
                 catch (const dealii::SolverControl::NoConvergence &)
                   {

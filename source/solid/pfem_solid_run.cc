@@ -123,7 +123,9 @@ namespace surfin
           }
       }
 
-      constexpr std::uint64_t restart_magic = 0x73757266696e0001ull;
+      // Bumped whenever the layout of the state changes (0002: plastic
+      // history per quadrature point).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0002ull;
     } // namespace
 
 

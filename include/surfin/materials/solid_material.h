@@ -63,6 +63,12 @@ namespace surfin
              dealii::Tensor<4, 3>       *A,
              PlasticState               *updated) const;
 
+      /// Piola stress at @p F of the history @p state as it is (no return
+      /// map), e.g. for output of an accepted state.
+      dealii::Tensor<2, 3>
+      piola_stress(const dealii::Tensor<2, 3> &F,
+                   const PlasticState         &state) const;
+
     private:
       NeoHooke                            hyperelastic;
       std::shared_ptr<const J2Plasticity> plasticity;
