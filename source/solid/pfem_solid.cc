@@ -368,7 +368,8 @@ namespace surfin
     unsigned int
     PFEMSolid::solve_step(const double time, const double dt)
     {
-      std::array<double, 2>  reference = {{0.0, 0.0}}, previous = reference;
+      std::array<double, 2> reference = {{0.0, 0.0}}, previous = reference,
+                            before_previous = reference;
       dealii::Vector<double> delta(dof_handler.n_dofs());
       // The LU factors of the step's first tangent; later iterations of the
       // step solve with GMRES preconditioned by them (the tangent changes
@@ -389,13 +390,30 @@ namespace surfin
           // Where the last correction inverts an element (typical right
           // after a remesh changed the connectivity), step back half of it,
           // up to 6 times.
+          // Quadratic convergence (r_k = C r_{k-1}^2, C from the last two
+          // iterations) predicts whether this iterate converges; then the
+          // tangent it would assemble is never used, so only the residual is
+          // assembled (and the tangent after all if the prediction fails).
+          bool predicted_converged = iteration >= 2;
+          for (unsigned int b = 0; b < 2; ++b)
+            if (before_previous[b] > 0)
+              {
+                const double predicted =
+                  previous[b] * previous[b] * previous[b] /
+                  (before_previous[b] * before_previous[b]);
+                predicted_converged =
+                  predicted_converged &&
+                  predicted <=
+                    0.1 * std::max(parameters.relative_tolerance * reference[b],
+                                   parameters.absolute_tolerance);
+              }
           std::array<double, 2> norms;
           double                dirichlet_gap = 0;
           for (unsigned int cut = 0;; ++cut)
             try
               {
                 dirichlet_gap = make_constraints(time);
-                norms         = assemble(time, dt, true);
+                norms         = assemble(time, dt, !predicted_converged);
                 break;
               }
             catch (const StepFailure &)
@@ -452,7 +470,10 @@ namespace surfin
             }
           if (norms[0] > 1e8 * std::max(reference[0], 1.0))
             throw StepFailure("the Newton iteration diverges");
-          previous = norms;
+          if (predicted_converged)
+            assemble(time, dt, true);
+          before_previous = previous;
+          previous        = norms;
           if (iteration == parameters.max_newton_iterations)
             break;
 
