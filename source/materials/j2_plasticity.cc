@@ -1,44 +1,10 @@
-#include <deal.II/differentiation/ad/sacado_math.h>
-#include <deal.II/differentiation/ad/sacado_number_types.h>
 #include <deal.II/lac/full_matrix.h>
-#include <deal.II/lac/vector.h>
 
 #include <surfin/base/input_error.h>
 #include <surfin/materials/j2_plasticity.h>
 
-#include <Sacado.hpp>
-
 #include <array>
-
-// deal.II 9.4 knows the Sacado types DFad and Expr as tensor entries but not
-// the statically sized SFad used here (no heap allocation per number).
-namespace dealii
-{
-  template <int n>
-  struct EnableIfScalar<Sacado::Fad::SFad<double, n>>
-  {
-    using type = Sacado::Fad::SFad<double, n>;
-  };
-  namespace internal
-  {
-    template <int n>
-    struct ProductTypeImpl<Sacado::Fad::SFad<double, n>, double>
-    {
-      using type = Sacado::Fad::SFad<double, n>;
-    };
-    template <int n>
-    struct ProductTypeImpl<double, Sacado::Fad::SFad<double, n>>
-    {
-      using type = Sacado::Fad::SFad<double, n>;
-    };
-    template <int n>
-    struct ProductTypeImpl<Sacado::Fad::SFad<double, n>,
-                           Sacado::Fad::SFad<double, n>>
-    {
-      using type = Sacado::Fad::SFad<double, n>;
-    };
-  } // namespace internal
-} // namespace dealii
+#include <vector>
 
 namespace surfin
 {
@@ -48,53 +14,97 @@ namespace surfin
 
     namespace
     {
+      using Tensor2 = Tensor<2, 3>;
+
       const double sqrt_3_2 = std::sqrt(1.5);
 
-      /// Unknowns of the return map: the nine components of F_p and Delta
-      /// eps_p.
+      /// Unknowns of the return map: the nine components of F_p (row-major)
+      /// and Delta eps_p.
       constexpr unsigned int n_local = 10;
 
-      template <typename Number>
-      double
-      value_of(const Number &x)
+      Tensor2
+      identity()
       {
-        return Sacado::ScalarValue<Number>::eval(x);
+        return Tensor2(dealii::unit_symmetric_tensor<3>());
+      }
+
+      Tensor2
+      deviator(const Tensor2 &T)
+      {
+        return T - (trace(T) / 3.0) * identity();
+      }
+
+      /// The unit tensor e_k (x) e_L of component 3 k + L.
+      Tensor2
+      unit(const unsigned int component)
+      {
+        Tensor2 E;
+        E[component / 3][component % 3] = 1.0;
+        return E;
       }
 
       /**
-       * exp(A) by scaling and squaring: the Taylor series of B = A / 2^m with
-       * ||B|| <= 1/2, summed until a term is below 1e-17 ||B|| (so that the
-       * derivative is converged as well as the value; the linear term is
-       * always included), then squared m times. Plastic increments of a step
-       * are small, so that usually m = 0 and a few terms suffice. Only
-       * arithmetic, so it carries Sacado derivatives exactly.
+       * exp(A) by scaling and squaring, with what its derivative needs: the
+       * Taylor series of B = A / 2^m with ||B|| <= 1/2, summed until a term
+       * is below 1e-17 ||B|| (so that the derivative, whose terms are one
+       * order lower, is converged as well; the linear term is always
+       * included), then squared m times. Plastic increments of a step are
+       * small, so that usually m = 0 and a few terms suffice.
        */
-      template <typename Number>
-      Tensor<2, 3, Number>
-      tensor_exponential(const Tensor<2, 3, Number> &A)
+      class Exponential
       {
-        const double norm = std::sqrt(value_of(scalar_product(A, A)));
-        unsigned int m    = 0;
-        while (norm / std::ldexp(1.0, m) > 0.5)
-          ++m;
-        const double               scaled_norm = norm / std::ldexp(1.0, m);
-        const Tensor<2, 3, Number> B           = A / std::ldexp(1.0, m);
-        Tensor<2, 3, Number>       E(
-          Tensor<2, 3>(dealii::unit_symmetric_tensor<3>()));
-        E += B;
-        Tensor<2, 3, Number> term = B;
-        for (unsigned int k = 2; k <= 30; ++k)
-          {
-            term = (term * B) / double(k);
-            E += term;
-            if (std::sqrt(value_of(scalar_product(term, term))) <=
-                1e-17 * scaled_norm)
-              break;
-          }
-        for (unsigned int s = 0; s < m; ++s)
-          E = E * E;
-        return E;
-      }
+      public:
+        explicit Exponential(const Tensor2 &A)
+        {
+          const double norm = A.norm();
+          while (norm / std::ldexp(1.0, m) > 0.5)
+            ++m;
+          B                        = A / std::ldexp(1.0, m);
+          const double scaled_norm = B.norm();
+          terms.push_back(identity());
+          terms.push_back(B);
+          Tensor2 sum = identity() + B;
+          for (unsigned int k = 2; k <= 30; ++k)
+            {
+              terms.push_back(terms.back() * B / double(k));
+              sum += terms.back();
+              if (terms.back().norm() <= 1e-17 * scaled_norm)
+                break;
+            }
+          squares.push_back(sum);
+          for (unsigned int s = 0; s < m; ++s)
+            squares.push_back(squares.back() * squares.back());
+        }
+
+        const Tensor2 &
+        value() const
+        {
+          return squares.back();
+        }
+
+        /// The Frechet derivative of exp at A along dA: the derivative of
+        /// each term, T_k = T_{k-1} B / k, and of each squaring.
+        Tensor2
+        derivative(const Tensor2 &dA) const
+        {
+          const Tensor2 dB = dA / std::ldexp(1.0, m);
+          Tensor2       d_term, d_sum;
+          for (unsigned int k = 1; k < terms.size(); ++k)
+            {
+              d_term = (d_term * B + terms[k - 1] * dB) / double(k);
+              d_sum += d_term;
+            }
+          for (unsigned int s = 0; s < m; ++s)
+            d_sum = d_sum * squares[s] + squares[s] * d_sum;
+          return d_sum;
+        }
+
+      private:
+        unsigned int         m = 0;
+        Tensor2              B;
+        std::vector<Tensor2> terms;
+        std::vector<Tensor2> squares;
+      };
 
       /**
        * Solve A X = B in place (B becomes X) by Gaussian elimination with
@@ -140,42 +150,43 @@ namespace surfin
               B(c, j) = value / A(c, c);
             }
       }
-
-      template <typename Number>
-      Tensor<2, 3, Number>
-      deviator(const Tensor<2, 3, Number> &T)
-      {
-        Tensor<2, 3, Number> dev  = T;
-        const Number         mean = trace(T) / 3.0;
-        for (unsigned int i = 0; i < 3; ++i)
-          dev[i][i] -= mean;
-        return dev;
-      }
-
-      /// Value and derivative of an AD stress: P and A_iJkL = dP_iJ/dF_kL.
-      void
-      extract(const Tensor<2, 3, Sacado::Fad::SFad<double, 9>> &P_ad,
-              Tensor<2, 3>                                     &P,
-              Tensor<4, 3>                                     &A)
-      {
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int J = 0; J < 3; ++J)
-            {
-              P[i][J] = P_ad[i][J].val();
-              for (unsigned int k = 0; k < 3; ++k)
-                for (unsigned int L = 0; L < 3; ++L)
-                  A[i][J][k][L] = P_ad[i][J].dx(3 * k + L);
-            }
-      }
     } // namespace
+
+
+    double
+    HardeningLaw::yield_stress(const double eps_p) const
+    {
+      switch (type)
+        {
+          case Type::swift:
+            return swift_coefficient *
+                   std::pow(swift_strain_offset + eps_p, swift_exponent);
+          case Type::saturation_linear:
+            return initial_yield_stress +
+                   (saturation_stress - initial_yield_stress) *
+                     (1.0 - std::exp(-saturation_rate * eps_p)) +
+                   hardening_modulus * eps_p;
+          default:
+            return initial_yield_stress + hardening_modulus * eps_p;
+        }
+    }
 
 
     double
     HardeningLaw::hardening_slope(const double eps_p) const
     {
-      using AD = Sacado::Fad::SFad<double, 1>;
-      AD e(1, 0, eps_p);
-      return yield_stress(e).dx(0);
+      switch (type)
+        {
+          case Type::swift:
+            return swift_coefficient * swift_exponent *
+                   std::pow(swift_strain_offset + eps_p, swift_exponent - 1.0);
+          case Type::saturation_linear:
+            return (saturation_stress - initial_yield_stress) *
+                     saturation_rate * std::exp(-saturation_rate * eps_p) +
+                   hardening_modulus;
+          default:
+            return hardening_modulus;
+        }
     }
 
 
@@ -298,98 +309,183 @@ namespace surfin
     }
 
 
-    template <typename Number>
-    Tensor<2, 3, Number>
-    J2Plasticity::piola_stress_of(const Tensor<2, 3, Number> &F,
-                                  const Tensor<2, 3, Number> &F_p) const
+    Tensor2
+    J2Plasticity::mandel_stress_derivative(const Tensor2 &C_e,
+                                           const Tensor2 &dC_e) const
     {
-      const Tensor<2, 3, Number> F_p_inv = invert(F_p);
-      const Tensor<2, 3, Number> F_e     = F * F_p_inv;
-      if (!(value_of(determinant(F_e)) > 0.0))
-        throw std::domain_error("det F_e <= 0");
-      const Tensor<2, 3, Number> M = mandel_stress(transpose(F_e) * F_e);
-      return transpose(invert(F_e)) * M * transpose(F_p_inv);
+      // d det C = det C tr(C^{-1} dC).
+      const double det_C          = determinant(C_e);
+      const double trace_inv_dC_e = trace(invert(C_e) * dC_e);
+      if (energy_type == ElasticEnergy::neo_hooke)
+        // (4.62): M = mu C_e + (lambda (J_e^2 - 1) / 2 - mu) I.
+        return mu * dC_e + (0.5 * lambda * det_C * trace_inv_dC_e) * identity();
+      // (3.24): M = c C_e + (K (J_e - 1) J_e - c tr C_e / 3) I,
+      // c = mu J_e^{-2/3}.
+      const double J_e  = std::sqrt(det_C);
+      const double dJ_e = 0.5 * J_e * trace_inv_dC_e;
+      const double c    = mu / std::cbrt(J_e * J_e);
+      const double dc   = -2.0 / 3.0 * c * dJ_e / J_e;
+      return dc * C_e + c * dC_e +
+             (kappa * (2.0 * J_e - 1.0) * dJ_e - dc * trace(C_e) / 3.0 -
+              c * trace(dC_e) / 3.0) *
+               identity();
     }
 
 
-    template <typename Number>
-    void
-    J2Plasticity::local_residual(const Tensor<2, 3, Number> &F,
-                                 const Number               *x,
-                                 const PlasticState         &old,
-                                 Number                     *residual) const
+    /**
+     * The return map at one point (F, F_p, Delta eps_p): the intermediate
+     * quantities of the residual R = {F_p - exp(sqrt(3/2) Delta eps_p N) .
+     * F_p,n, (sqrt(3/2) ||dev M|| - sigma_y) / mu} and its analytical
+     * directional derivative, obtained by differentiating each step (F_e =
+     * F F_p^{-1}, C_e, the Mandel stress, its deviator and direction N, the
+     * exponential).
+     */
+    class J2Plasticity::LocalProblem
     {
-      using std::sqrt;
-      Tensor<2, 3, Number> F_p;
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          F_p[i][j] = x[3 * i + j];
-      const Number &delta_eps = x[9];
+    public:
+      LocalProblem(const J2Plasticity &law,
+                   const Tensor2      &F,
+                   const PlasticState &old,
+                   const Tensor2      &F_p,
+                   const double        delta_eps)
+          : law(law)
+          , old(old)
+          , F(F)
+          , F_p(F_p)
+          , delta_eps(delta_eps)
+          , G(invert(F_p))
+          , F_e(F * G)
+          , C_e(transpose(F_e) * F_e)
+          , D(deviator(law.mandel_stress(C_e)))
+          , norm(D.norm())
+          , N(D / norm)
+          , exponential(sqrt_3_2 * delta_eps * N)
+      {
+        if (!(determinant(F_e) > 0.0))
+          throw std::domain_error("det F_e <= 0");
+      }
 
-      const Tensor<2, 3, Number> F_e = F * invert(F_p);
-      if (!(value_of(determinant(F_e)) > 0.0))
+      /// The ten residuals (R_F row-major, then the scaled yield function).
+      std::array<double, n_local>
+      residual() const
+      {
+        std::array<double, n_local> R;
+        const Tensor2               R_F = F_p - exponential.value() * old.F_p;
+        for (unsigned int i = 0; i < 9; ++i)
+          R[i] = R_F[i / 3][i % 3];
+        R[9] = (sqrt_3_2 * norm -
+                law.hardening_law.yield_stress(old.eps_p + delta_eps)) /
+               law.mu;
+        return R;
+      }
+
+      /// dR along (dF, dF_p, d Delta eps_p).
+      std::array<double, n_local>
+      derivative(const Tensor2 &dF,
+                 const Tensor2 &dF_p,
+                 const double   d_delta_eps) const
+      {
+        const Tensor2 dG    = -G * dF_p * G;
+        const Tensor2 dF_e  = dF * G + F * dG;
+        const Tensor2 dC_e  = transpose(dF_e) * F_e + transpose(F_e) * dF_e;
+        const Tensor2 dD    = deviator(law.mandel_stress_derivative(C_e, dC_e));
+        const double  dnorm = scalar_product(D, dD) / norm;
+        const Tensor2 dN    = (dD - dnorm * N) / norm;
+        const Tensor2 dA    = sqrt_3_2 * (d_delta_eps * N + delta_eps * dN);
+        const Tensor2 dR_F  = dF_p - exponential.derivative(dA) * old.F_p;
+        std::array<double, n_local> dR;
+        for (unsigned int i = 0; i < 9; ++i)
+          dR[i] = dR_F[i / 3][i % 3];
+        dR[9] = (sqrt_3_2 * dnorm -
+                 law.hardening_law.hardening_slope(old.eps_p + delta_eps) *
+                   d_delta_eps) /
+                law.mu;
+        return dR;
+      }
+
+    private:
+      const J2Plasticity &law;
+      const PlasticState &old;
+      const Tensor2       F, F_p;
+      const double        delta_eps;
+      const Tensor2       G, F_e, C_e, D;
+      const double        norm;
+      const Tensor2       N;
+      const Exponential   exponential;
+    };
+
+
+    Tensor2
+    J2Plasticity::piola_stress(const Tensor2      &F,
+                               const PlasticState &state) const
+    {
+      const Tensor2 F_p_inv = invert(state.F_p);
+      const Tensor2 F_e     = F * F_p_inv;
+      if (!(determinant(F_e) > 0.0))
         throw std::domain_error("det F_e <= 0");
-      const Tensor<2, 3, Number> dev_M =
-        deviator(mandel_stress(transpose(F_e) * F_e));
-      const Number norm = sqrt(scalar_product(dev_M, dev_M));
+      return transpose(invert(F_e)) * mandel_stress(transpose(F_e) * F_e) *
+             transpose(F_p_inv);
+    }
 
-      const Tensor<2, 3, Number> update =
-        tensor_exponential(
-          Tensor<2, 3, Number>(Number(sqrt_3_2 * delta_eps / norm) * dev_M)) *
-        Tensor<2, 3, Number>(old.F_p);
-      for (unsigned int i = 0; i < 3; ++i)
-        for (unsigned int j = 0; j < 3; ++j)
-          residual[3 * i + j] = F_p[i][j] - update[i][j];
-      residual[9] = (sqrt_3_2 * norm - hardening_law.yield_stress(
-                                         Number(old.eps_p + delta_eps))) /
-                    mu;
+
+    void
+    J2Plasticity::stress_and_tangent(const Tensor2                &F,
+                                     const Tensor2                &F_p,
+                                     const std::array<Tensor2, 9> &dF_p_dF,
+                                     Tensor2                      &P,
+                                     Tensor<4, 3>                 &A) const
+    {
+      // P = F_e^{-T} M F_p^{-T} (4.63) and its derivative along dF, with F_p
+      // varying as dF_p = dF_p/dF : dF (zero in an elastic step).
+      const Tensor2 G         = invert(F_p);
+      const Tensor2 F_e       = F * G;
+      const Tensor2 F_e_inv_T = transpose(invert(F_e));
+      const Tensor2 C_e       = transpose(F_e) * F_e;
+      const Tensor2 M         = mandel_stress(C_e);
+      P                       = F_e_inv_T * M * transpose(G);
+      for (unsigned int kL = 0; kL < 9; ++kL)
+        {
+          const Tensor2 dF   = unit(kL);
+          const Tensor2 dG   = -G * dF_p_dF[kL] * G;
+          const Tensor2 dF_e = dF * G + F * dG;
+          const Tensor2 dC_e = transpose(dF_e) * F_e + transpose(F_e) * dF_e;
+          const Tensor2 dM   = mandel_stress_derivative(C_e, dC_e);
+          const Tensor2 dF_e_inv_T = -F_e_inv_T * transpose(dF_e) * F_e_inv_T;
+          const Tensor2 dP         = dF_e_inv_T * M * transpose(G) +
+                             F_e_inv_T * dM * transpose(G) +
+                             F_e_inv_T * M * transpose(dG);
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int J = 0; J < 3; ++J)
+              A[i][J][kL / 3][kL % 3] = dP[i][J];
+        }
     }
 
 
     double
-    J2Plasticity::yield_function(const Tensor<2, 3> &F,
+    J2Plasticity::yield_function(const Tensor2      &F,
                                  const PlasticState &state) const
     {
-      const Tensor<2, 3> F_e   = F * invert(state.F_p);
-      const Tensor<2, 3> dev_M = deviator(mandel_stress(transpose(F_e) * F_e));
-      return sqrt_3_2 * dev_M.norm() - hardening_law.yield_stress(state.eps_p);
-    }
-
-
-    Tensor<2, 3>
-    J2Plasticity::piola_stress(const Tensor<2, 3> &F,
-                               const PlasticState &state) const
-    {
-      return piola_stress_of(F, state.F_p);
+      const Tensor2 F_e = F * invert(state.F_p);
+      return sqrt_3_2 * deviator(mandel_stress(transpose(F_e) * F_e)).norm() -
+             hardening_law.yield_stress(state.eps_p);
     }
 
 
     bool
-    J2Plasticity::update(const Tensor<2, 3> &F,
+    J2Plasticity::update(const Tensor2      &F,
                          const PlasticState &old,
                          PlasticState       &updated,
-                         Tensor<2, 3>       &P,
+                         Tensor2            &P,
                          Tensor<4, 3>       *A) const
     {
-      using AD9 = Sacado::Fad::SFad<double, 9>;
-
-      // The elastic step: F_p and eps_p stay, P and its derivative at
-      // fixed F_p.
+      // The elastic step: F_p and eps_p stay, P and its derivative at fixed
+      // F_p.
       const auto elastic_step = [&]() {
         updated = old;
-        if (!A)
-          {
-            P = piola_stress_of(F, old.F_p);
-            return false;
-          }
-        Tensor<2, 3, AD9> F_ad, F_p_ad;
-        for (unsigned int k = 0; k < 3; ++k)
-          for (unsigned int L = 0; L < 3; ++L)
-            {
-              F_ad[k][L]   = AD9(9, 3 * k + L, F[k][L]);
-              F_p_ad[k][L] = old.F_p[k][L];
-            }
-        extract(piola_stress_of(F_ad, F_p_ad), P, *A);
+        if (A)
+          stress_and_tangent(F, old.F_p, {}, P, *A);
+        else
+          P = piola_stress(F, old);
         return false;
       };
 
@@ -401,47 +497,43 @@ namespace surfin
         return elastic_step();
 
       // Start from the radial return estimate with the trial direction.
-      using AD10 = Sacado::Fad::SFad<double, n_local>;
-      std::array<double, n_local> x;
+      Tensor2 F_p;
+      double  delta_eps =
+        trial / (3.0 * mu + hardening_law.hardening_slope(old.eps_p));
       {
-        const Tensor<2, 3> F_e = F * invert(old.F_p);
-        const Tensor<2, 3> dev_M =
-          deviator(mandel_stress(transpose(F_e) * F_e));
-        const double delta_eps =
-          trial / (3.0 * mu + hardening_law.hardening_slope(old.eps_p));
-        const Tensor<2, 3> F_p =
-          tensor_exponential(
-            Tensor<2, 3>((sqrt_3_2 * delta_eps / dev_M.norm()) * dev_M)) *
-          old.F_p;
-        for (unsigned int i = 0; i < 9; ++i)
-          x[i] = F_p[i / 3][i % 3];
-        x[9] = delta_eps;
+        const Tensor2 F_e   = F * invert(old.F_p);
+        const Tensor2 dev_M = deviator(mandel_stress(transpose(F_e) * F_e));
+        F_p = Exponential(sqrt_3_2 * delta_eps / dev_M.norm() * dev_M).value() *
+              old.F_p;
       }
 
-      // Newton; R_F carries the round-off of |F_p,n|, so the tolerance is
-      // relative to it, and a residual that stops falling at its
-      // round-off floor counts as converged.
+      // Newton with the analytical Jacobian. R_F carries the round-off of
+      // |F_p,n|, so the tolerance is relative to it, and a residual that
+      // stops falling at its round-off floor counts as converged.
       const double               scale = std::max(1.0, old.F_p.norm());
-      const Tensor<2, 3, AD10>   F_10(F);
       dealii::FullMatrix<double> jacobian(n_local, n_local);
       dealii::FullMatrix<double> correction(n_local, 1);
-      std::array<AD10, n_local>  x_ad, residual;
       bool                       converged     = false;
       double                     previous_norm = 0;
       for (unsigned int iteration = 0; iteration < 25; ++iteration)
         {
-          for (unsigned int i = 0; i < n_local; ++i)
-            x_ad[i] = AD10(n_local, i, x[i]);
-          local_residual(F_10, x_ad.data(), old, residual.data());
-          double norm = 0;
+          const LocalProblem problem(*this, F, old, F_p, delta_eps);
+          const auto         R    = problem.residual();
+          double             norm = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              correction(i, 0) = -residual[i].val();
-              norm += correction(i, 0) * correction(i, 0);
-              for (unsigned int j = 0; j < n_local; ++j)
-                jacobian(i, j) = residual[i].dx(j);
+              correction(i, 0) = -R[i];
+              norm += R[i] * R[i];
             }
           norm = std::sqrt(norm);
+          for (unsigned int j = 0; j < n_local; ++j)
+            {
+              const auto dR = j < 9
+                                ? problem.derivative(Tensor2(), unit(j), 0.0)
+                                : problem.derivative(Tensor2(), Tensor2(), 1.0);
+              for (unsigned int i = 0; i < n_local; ++i)
+                jacobian(i, j) = dR[i];
+            }
           if (!std::isfinite(norm))
             break;
           if (norm < 1e-13 * scale || (iteration > 2 && norm < 1e-9 * scale &&
@@ -453,55 +545,43 @@ namespace surfin
           previous_norm                      = norm;
           dealii::FullMatrix<double> factors = jacobian;
           solve_in_place(factors, correction);
-          for (unsigned int i = 0; i < n_local; ++i)
-            x[i] += correction(i, 0);
+          for (unsigned int i = 0; i < 9; ++i)
+            F_p[i / 3][i % 3] += correction(i, 0);
+          delta_eps += correction(9, 0);
         }
       if (!converged)
         throw ReturnMappingFailure(
           "the return map of the J2 plasticity did not converge");
       // A trial state just above the yield limit can converge to a
       // vanishing (round-off) plastic step: that step is elastic.
-      if (!(x[9] > 0.0))
+      if (!(delta_eps > 0.0))
         return elastic_step();
 
-      for (unsigned int i = 0; i < 9; ++i)
-        updated.F_p[i / 3][i % 3] = x[i];
-      updated.eps_p = old.eps_p + x[9];
-
+      updated.F_p   = F_p;
+      updated.eps_p = old.eps_p + delta_eps;
       if (!A)
         {
-          P = piola_stress_of(F, updated.F_p);
+          P = piola_stress(F, updated);
           return true;
         }
 
-      // dF_p/dF from the converged local problem, dR/dx dx = -dR/dF dF:
-      // dR/dx is the Jacobian of the last iteration, evaluated at the
-      // converged unknowns; dR/dF is differentiated here.
-      Tensor<2, 3, AD9>        F_9;
-      std::array<AD9, n_local> x_9, residual_9;
-      for (unsigned int i = 0; i < n_local; ++i)
-        x_9[i] = x[i];
-      for (unsigned int k = 0; k < 3; ++k)
-        for (unsigned int L = 0; L < 3; ++L)
-          F_9[k][L] = AD9(9, 3 * k + L, F[k][L]);
-      local_residual(F_9, x_9.data(), old, residual_9.data());
+      // (4.65): dF_p/dF from the converged local problem, dR/dx dx = -dR/dF
+      // dF, with dR/dx the Jacobian of the last iteration (evaluated at the
+      // converged unknowns).
+      const LocalProblem         problem(*this, F, old, F_p, delta_eps);
       dealii::FullMatrix<double> dx_dF(n_local, 9);
-      for (unsigned int i = 0; i < n_local; ++i)
-        for (unsigned int j = 0; j < 9; ++j)
-          dx_dF(i, j) = -residual_9[i].dx(j);
+      for (unsigned int kL = 0; kL < 9; ++kL)
+        {
+          const auto dR = problem.derivative(unit(kL), Tensor2(), 0.0);
+          for (unsigned int i = 0; i < n_local; ++i)
+            dx_dF(i, kL) = -dR[i];
+        }
       solve_in_place(jacobian, dx_dF);
-
-      // (4.65): P(F, F_p(F)) differentiated along F with F_p linearised.
-      Tensor<2, 3, AD9> F_ad, F_p_ad;
-      for (unsigned int k = 0; k < 3; ++k)
-        for (unsigned int L = 0; L < 3; ++L)
-          {
-            F_ad[k][L]   = AD9(9, 3 * k + L, F[k][L]);
-            F_p_ad[k][L] = AD9(updated.F_p[k][L]);
-            for (unsigned int j = 0; j < 9; ++j)
-              F_p_ad[k][L].fastAccessDx(j) = dx_dF(3 * k + L, j);
-          }
-      extract(piola_stress_of(F_ad, F_p_ad), P, *A);
+      std::array<Tensor2, 9> dF_p_dF;
+      for (unsigned int kL = 0; kL < 9; ++kL)
+        for (unsigned int i = 0; i < 9; ++i)
+          dF_p_dF[kL][i / 3][i % 3] = dx_dF(i, kL);
+      stress_and_tangent(F, F_p, dF_p_dF, P, *A);
       return true;
     }
   } // namespace materials

@@ -4,6 +4,7 @@
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -40,26 +41,8 @@ namespace surfin
       double swift_strain_offset  = 1.0;
       double swift_exponent       = 0.0;
 
-      template <typename Number>
-      Number
-      yield_stress(const Number &eps_p) const
-      {
-        using std::exp;
-        using std::pow;
-        switch (type)
-          {
-            case Type::swift:
-              return swift_coefficient *
-                     pow(swift_strain_offset + eps_p, swift_exponent);
-            case Type::saturation_linear:
-              return initial_yield_stress +
-                     (saturation_stress - initial_yield_stress) *
-                       (1.0 - exp(-saturation_rate * eps_p)) +
-                     hardening_modulus * eps_p;
-            default:
-              return initial_yield_stress + hardening_modulus * eps_p;
-          }
-      }
+      double
+      yield_stress(const double eps_p) const;
 
       /// d sigma_y / d eps_p.
       double
@@ -129,12 +112,13 @@ namespace surfin
      * 3/2 H_lin (k = sqrt(3/2) eps_p).
      *
      * The return map solves the ten equations {R_F = F_p - exp(...) . F_p,n
-     * = 0, Phi = 0} for {F_p, Delta eps_p} by Newton's method. The
-     * consistent tangent is (4.65), dP/dF + dP/dF_p : dF_p/dF, with dF_p/dF
-     * from the converged local Jacobian (implicit function theorem). The
-     * partial derivatives of the local residual and of P are formed exactly
-     * by forward-mode automatic differentiation (Sacado) of the same
-     * residual code, so the tangent is exact to round-off.
+     * = 0, Phi = 0} for {F_p, Delta eps_p} by Newton's method with the
+     * analytical Jacobian. The consistent tangent is (4.65), dP/dF + dP/dF_p
+     * : dF_p/dF, with dF_p/dF from the converged local Jacobian (implicit
+     * function theorem). All derivatives are analytical: each step of the
+     * residual (F_e = F F_p^{-1}, C_e, the Mandel stress, its deviator and
+     * direction, the tensor exponential by its series) is differentiated in
+     * closed form (J2Plasticity::LocalProblem).
      *
      * The class works on 3x3 tensors and knows nothing of meshes; plane
      * strain passes F with F_33 = 1 (or the F_33 of a modified F~).
@@ -200,20 +184,21 @@ namespace surfin
       double        mu;
       HardeningLaw  hardening_law;
 
-      /// The ten residuals of the return map (R_F scaled to be
-      /// dimensionless, Phi / mu) at unknowns x = {F_p (row-major),
-      /// Delta eps_p}.
-      template <typename Number>
-      void
-      local_residual(const dealii::Tensor<2, 3, Number> &F,
-                     const Number                       *x,
-                     const PlasticState                 &old,
-                     Number                             *residual) const;
+      class LocalProblem;
 
-      template <typename Number>
-      dealii::Tensor<2, 3, Number>
-      piola_stress_of(const dealii::Tensor<2, 3, Number> &F,
-                      const dealii::Tensor<2, 3, Number> &F_p) const;
+      /// dM along dC_e (the derivative of mandel_stress()).
+      dealii::Tensor<2, 3>
+      mandel_stress_derivative(const dealii::Tensor<2, 3> &C_e,
+                               const dealii::Tensor<2, 3> &dC_e) const;
+
+      /// P(F, F_p) (4.63) and A = dP/dF with F_p varying by dF_p/dF
+      /// (dF_p_dF[3 k + L] = dF_p/dF_kL; all zero in an elastic step).
+      void
+      stress_and_tangent(const dealii::Tensor<2, 3>                &F,
+                         const dealii::Tensor<2, 3>                &F_p,
+                         const std::array<dealii::Tensor<2, 3>, 9> &dF_p_dF,
+                         dealii::Tensor<2, 3>                      &P,
+                         dealii::Tensor<4, 3>                      &A) const;
     };
 
 
