@@ -135,14 +135,14 @@ main()
       // reflex corner is cut by the hull edge (2,1)-(1,2)); only the L
       // (area 3) is enclosed by the constraints.
       {
-        const std::vector<Point2> L = {Point2(0, 0),
-                                       Point2(1, 0),
-                                       Point2(2, 0),
-                                       Point2(2, 1),
-                                       Point2(1, 1),
-                                       Point2(1, 2),
-                                       Point2(0, 2),
-                                       Point2(0, 1)};
+        const std::vector<Point2>                L = {Point2(0, 0),
+                                                      Point2(1, 0),
+                                                      Point2(2, 0),
+                                                      Point2(2, 1),
+                                                      Point2(1, 1),
+                                                      Point2(1, 2),
+                                                      Point2(0, 2),
+                                                      Point2(0, 1)};
         std::vector<std::array<unsigned int, 2>> loop;
         for (unsigned int i = 0; i < L.size(); ++i)
           loop.push_back({{i, static_cast<unsigned int>((i + 1) % L.size())}});
@@ -156,7 +156,7 @@ main()
                         (L[c[2]][0] - L[c[0]][0]) * (L[c[1]][1] - L[c[0]][1]));
           return a;
         };
-        const Mesh hull = generate_alpha_shape_mesh(L, loop, keep_all, {});
+        const Mesh hull   = generate_alpha_shape_mesh(L, loop, keep_all, {});
         const Mesh inside = generate_alpha_shape_mesh(
           L, loop, keep_all, {}, MeshRegion::inside_constraints);
         std::cout << "L-shape: convex hull area " << area(hull) << " (3.5), "

@@ -26,22 +26,12 @@
 #include <iostream>
 #include <vector>
 
+#include "remeshing_test_tools.h"
+
 using namespace surfin::remeshing;
 
 namespace
 {
-  double
-  mesh_area(const std::vector<Point2> &X, const Mesh &mesh)
-  {
-    double area = 0;
-    for (const auto &cell : mesh.cells)
-      {
-        const Point2 &a = X[cell[0]], &b = X[cell[1]], &c = X[cell[2]];
-        area +=
-          0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-      }
-    return area;
-  }
 } // namespace
 
 int
@@ -64,8 +54,9 @@ main()
       parameters.l_char      = 0.25;
       const Mesh previous    = generate_alpha_shape_mesh(X, {}, parameters, {});
       std::cout << "previous mesh: cells " << previous.cells.size() << ", area "
-                << mesh_area(X, previous) << ", boundary edges "
-                << previous.boundary_edges.size() << std::endl;
+                << remeshing_tests::mesh_area(X, previous)
+                << ", boundary edges " << previous.boundary_edges.size()
+                << std::endl;
 
       const std::vector<double> d_avg = average_neighbour_distance(X, previous);
 
@@ -73,7 +64,8 @@ main()
       const Mesh constant_mesh = generate_alpha_shape_mesh(
         X, previous.boundary_edges, parameters, d_avg);
       std::cout << "constant l_char: cells " << constant_mesh.cells.size()
-                << ", area " << mesh_area(X, constant_mesh) << std::endl;
+                << ", area " << remeshing_tests::mesh_area(X, constant_mesh)
+                << std::endl;
 
       parameters.length_mode = CharacteristicLength::local;
       const Mesh local_mesh  = generate_alpha_shape_mesh(X,
@@ -81,7 +73,8 @@ main()
                                                         parameters,
                                                         d_avg);
       std::cout << "local l_char: cells " << local_mesh.cells.size()
-                << ", area " << mesh_area(X, local_mesh) << std::endl
+                << ", area " << remeshing_tests::mesh_area(X, local_mesh)
+                << std::endl
                 << "local l_char keeps the previous mesh: "
                 << (local_mesh.cells == previous.cells ? "yes" : "no")
                 << std::endl;

@@ -36,6 +36,8 @@
 #include <iostream>
 #include <vector>
 
+#include "remeshing_test_tools.h"
+
 using namespace surfin::remeshing;
 
 namespace
@@ -78,16 +80,7 @@ namespace
                 << static_cast<unsigned int>(cloud.boundary_tags[i])
                 << std::endl;
     std::cout << "  boundary:";
-    for (unsigned int k = 0; k + 1 < result.loop_starts.size(); ++k)
-      {
-        std::cout << (k > 0 ? " |" : "");
-        for (unsigned int e = result.loop_starts[k];
-             e < result.loop_starts[k + 1];
-             ++e)
-          std::cout << ' ' << result.boundary_edges[e][0] << "->"
-                    << result.boundary_edges[e][1];
-      }
-    std::cout << std::endl;
+    remeshing_tests::print_boundary(result.boundary_edges, result.loop_starts);
   }
 } // namespace
 

@@ -35,6 +35,8 @@
 #include <string>
 #include <vector>
 
+#include "remeshing_test_tools.h"
+
 using namespace surfin::remeshing;
 
 namespace
@@ -120,13 +122,7 @@ namespace
                   << std::endl;
       }
     std::cout << "boundary:";
-    for (unsigned int k = 0; k + 1 < result.loop_starts.size(); ++k)
-      for (unsigned int e = result.loop_starts[k];
-           e < result.loop_starts[k + 1];
-           ++e)
-        std::cout << ' ' << result.boundary_edges[e][0] << "->"
-                  << result.boundary_edges[e][1];
-    std::cout << std::endl;
+    remeshing_tests::print_boundary(result.boundary_edges, result.loop_starts);
   }
 } // namespace
 

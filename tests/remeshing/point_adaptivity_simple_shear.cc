@@ -40,6 +40,8 @@
 #include <set>
 #include <vector>
 
+#include "remeshing_test_tools.h"
+
 using namespace surfin::remeshing;
 
 namespace
@@ -54,19 +56,6 @@ namespace
     Vector2 v;
     v[0] = x;
     return v;
-  }
-
-  double
-  mesh_area(const std::vector<Point2> &X, const Mesh &mesh)
-  {
-    double area = 0;
-    for (const auto &cell : mesh.cells)
-      {
-        const Point2 &a = X[cell[0]], &b = X[cell[1]], &c = X[cell[2]];
-        area +=
-          0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
-      }
-    return area;
   }
 
   double
@@ -170,8 +159,8 @@ main()
         }
       std::cout << (pass < 10 ? "converged" : "not converged") << " after "
                 << pass << " passes: points " << cloud.size() << ", cells "
-                << mesh.cells.size() << ", area " << mesh_area(cloud.X, mesh)
-                << std::endl;
+                << mesh.cells.size() << ", area "
+                << remeshing_tests::mesh_area(cloud.X, mesh) << std::endl;
 
       // Triangles above r_c^max: only boundary triangles whose longest
       // boundary edge is too short to be split.
