@@ -4,6 +4,7 @@
 #include <surfin/materials/j2_plasticity.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace surfin
@@ -510,30 +511,36 @@ namespace surfin
       // Newton with the analytical Jacobian. R_F carries the round-off of
       // |F_p,n|, so the tolerance is relative to it, and a residual that
       // stops falling at its round-off floor counts as converged.
-      const double               scale = std::max(1.0, old.F_p.norm());
-      dealii::FullMatrix<double> jacobian(n_local, n_local);
-      dealii::FullMatrix<double> correction(n_local, 1);
-      bool                       converged     = false;
-      double                     previous_norm = 0;
+      const double scale = std::max(1.0, old.F_p.norm());
+      // dR/dx: the derivatives along the ten unknowns.
+      const auto local_jacobian = [](const LocalProblem &problem) {
+        dealii::FullMatrix<double> jacobian(n_local, n_local);
+        for (unsigned int j = 0; j < n_local; ++j)
+          {
+            const auto dR = j < 9
+                              ? problem.derivative(Tensor2(), unit(j), 0.0)
+                              : problem.derivative(Tensor2(), Tensor2(), 1.0);
+            for (unsigned int i = 0; i < n_local; ++i)
+              jacobian(i, j) = dR[i];
+          }
+        return jacobian;
+      };
+      std::unique_ptr<LocalProblem> problem;
+      dealii::FullMatrix<double>    correction(n_local, 1);
+      bool                          converged     = false;
+      double                        previous_norm = 0;
       for (unsigned int iteration = 0; iteration < 25; ++iteration)
         {
-          const LocalProblem problem(*this, F, old, F_p, delta_eps);
-          const auto         R    = problem.residual();
-          double             norm = 0;
+          problem =
+            std::make_unique<LocalProblem>(*this, F, old, F_p, delta_eps);
+          const auto R    = problem->residual();
+          double     norm = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             {
               correction(i, 0) = -R[i];
               norm += R[i] * R[i];
             }
           norm = std::sqrt(norm);
-          for (unsigned int j = 0; j < n_local; ++j)
-            {
-              const auto dR = j < 9
-                                ? problem.derivative(Tensor2(), unit(j), 0.0)
-                                : problem.derivative(Tensor2(), Tensor2(), 1.0);
-              for (unsigned int i = 0; i < n_local; ++i)
-                jacobian(i, j) = dR[i];
-            }
           if (!std::isfinite(norm))
             break;
           if (norm < 1e-13 * scale || (iteration > 2 && norm < 1e-9 * scale &&
@@ -542,9 +549,9 @@ namespace surfin
               converged = true;
               break;
             }
-          previous_norm                      = norm;
-          dealii::FullMatrix<double> factors = jacobian;
-          solve_in_place(factors, correction);
+          previous_norm                       = norm;
+          dealii::FullMatrix<double> jacobian = local_jacobian(*problem);
+          solve_in_place(jacobian, correction);
           for (unsigned int i = 0; i < 9; ++i)
             F_p[i / 3][i % 3] += correction(i, 0);
           delta_eps += correction(9, 0);
@@ -566,13 +573,12 @@ namespace surfin
         }
 
       // (4.65): dF_p/dF from the converged local problem, dR/dx dx = -dR/dF
-      // dF, with dR/dx the Jacobian of the last iteration (evaluated at the
-      // converged unknowns).
-      const LocalProblem         problem(*this, F, old, F_p, delta_eps);
+      // dF, both derivatives at the converged unknowns.
+      dealii::FullMatrix<double> jacobian = local_jacobian(*problem);
       dealii::FullMatrix<double> dx_dF(n_local, 9);
       for (unsigned int kL = 0; kL < 9; ++kL)
         {
-          const auto dR = problem.derivative(unit(kL), Tensor2(), 0.0);
+          const auto dR = problem->derivative(unit(kL), Tensor2(), 0.0);
           for (unsigned int i = 0; i < n_local; ++i)
             dx_dF(i, kL) = -dR[i];
         }

@@ -277,9 +277,18 @@ namespace surfin
         {
           kinematics(fe_values, q, history[q], d, k);
           updated[q].F_history = material_deformation(k);
-          Tensor<2, 3> P;
-          material_stress(
-            updated[q].F_history, history[q], P, nullptr, &updated[q].plastic);
+          // Only a material with history needs its return map here.
+          if (settings_.material.has_history())
+            {
+              Tensor<2, 3> P;
+              material_stress(updated[q].F_history,
+                              history[q],
+                              P,
+                              nullptr,
+                              &updated[q].plastic);
+            }
+          else
+            updated[q].plastic = history[q].plastic;
         }
     }
 

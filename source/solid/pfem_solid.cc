@@ -25,6 +25,68 @@ namespace surfin
 {
   namespace solid
   {
+    namespace
+    {
+      /// Where pack_history() puts eps_p among the scalars.
+      constexpr unsigned int plastic_strain = 0;
+
+      /**
+       * The quadrature history as transfer states at @p positions: tensor 0
+       * F_n (a deformation, transferred with the chosen treatment), and for
+       * a plastic material tensor 1 F_p (det = 1, always ISO2) and scalar
+       * plastic_strain eps_p (linear).
+       */
+      void
+      pack_history(const std::vector<QuadratureHistory> &history,
+                   const bool                            plastic,
+                   std::vector<dealii::Point<2>>       &&positions,
+                   transfer::QuadratureStates           &states)
+      {
+        states.tensor_kinds = {transfer::TensorKind::deformation};
+        states.scalar_kinds = {};
+        if (plastic)
+          {
+            states.tensor_kinds.push_back(
+              transfer::TensorKind::isochoric_deformation);
+            states.scalar_kinds.push_back(transfer::ScalarKind::plain);
+          }
+        states.positions = std::move(positions);
+        states.allocate();
+        const unsigned int n_tensors = states.n_tensors();
+        for (std::size_t q = 0; q < history.size(); ++q)
+          {
+            states.tensors[q * n_tensors] = history[q].F_history;
+            if (plastic)
+              {
+                states.tensors[q * n_tensors + 1] = history[q].plastic.F_p;
+                states.scalars[q * states.n_scalars() + plastic_strain] =
+                  history[q].plastic.eps_p;
+              }
+          }
+      }
+
+      /// The inverse of pack_history().
+      void
+      unpack_history(const transfer::QuadratureStates &states,
+                     std::vector<QuadratureHistory>   &history)
+      {
+        const unsigned int n_tensors = states.n_tensors();
+        const bool         plastic   = n_tensors > 1;
+        history.resize(states.n_points());
+        for (std::size_t q = 0; q < history.size(); ++q)
+          {
+            history[q].F_history = states.tensors[q * n_tensors];
+            if (plastic)
+              {
+                history[q].plastic.F_p = states.tensors[q * n_tensors + 1];
+                history[q].plastic.eps_p =
+                  states.scalars[q * states.n_scalars() + plastic_strain];
+              }
+          }
+      }
+    } // namespace
+
+
     using dealii::types::global_dof_index;
     constexpr global_dof_index invalid_dof = dealii::numbers::invalid_dof_index;
 
@@ -387,9 +449,6 @@ namespace surfin
            iteration <= parameters.max_newton_iterations;
            ++iteration)
         {
-          // Where the last correction inverts an element (typical right
-          // after a remesh changed the connectivity), step back half of it,
-          // up to 6 times.
           // Quadratic convergence (r_k = C r_{k-1}^2, C from the last two
           // iterations) predicts whether this iterate converges; then the
           // tangent it would assemble is never used, so only the residual is
@@ -407,6 +466,9 @@ namespace surfin
                     0.1 * std::max(parameters.relative_tolerance * reference[b],
                                    parameters.absolute_tolerance);
               }
+          // Where the last correction inverts an element (typical right
+          // after a remesh changed the connectivity), step back half of it,
+          // up to 6 times.
           std::array<double, 2> norms;
           double                dirichlet_gap = 0;
           for (unsigned int cut = 0;; ++cut)
@@ -674,28 +736,11 @@ namespace surfin
         }
 
       // Keep the updated history at the moved quadrature points for the
-      // transfer: F_n (deformation), and F_p (det = 1, always ISO2) and
-      // eps_p (linear) of a plastic material.
-      old_states.tensor_kinds = {transfer::TensorKind::deformation};
-      old_states.scalar_kinds = {};
-      if (plastic)
-        {
-          old_states.tensor_kinds.push_back(
-            transfer::TensorKind::isochoric_deformation);
-          old_states.scalar_kinds.push_back(transfer::ScalarKind::plain);
-        }
-      old_states.positions = quadrature_points(&s.solution);
-      old_states.allocate();
-      const unsigned int n_tensors = old_states.n_tensors();
-      for (std::size_t q = 0; q < updated.size(); ++q)
-        {
-          old_states.tensors[q * n_tensors] = updated[q].F_history;
-          if (plastic)
-            {
-              old_states.tensors[q * n_tensors + 1] = updated[q].plastic.F_p;
-              old_states.scalars[q]                 = updated[q].plastic.eps_p;
-            }
-        }
+      // transfer.
+      pack_history(updated,
+                   plastic,
+                   quadrature_points(&s.solution),
+                   old_states);
 
       auto &cloud = s.cloud;
       for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -822,17 +867,7 @@ namespace surfin
                                       transferred);
             states = &transferred;
           }
-        const unsigned int n_tensors = states->n_tensors();
-        s.history.resize(states->n_points());
-        for (std::size_t q = 0; q < s.history.size(); ++q)
-          {
-            s.history[q].F_history = states->tensors[q * n_tensors];
-            if (n_tensors > 1)
-              {
-                s.history[q].plastic.F_p   = states->tensors[q * n_tensors + 1];
-                s.history[q].plastic.eps_p = states->scalars[q];
-              }
-          }
+        unpack_history(*states, s.history);
         for (const auto &h : s.history)
           if (!(determinant(h.F_history) > 0))
             throw StepFailure("the transferred history has det F <= 0");
@@ -853,18 +888,20 @@ namespace surfin
     std::vector<double>
     PFEMSolid::nodal_plastic_strain() const
     {
-      // eps_p of the accepted step waits in old_states (scalar 0 of a
-      // plastic material), one value per quadrature point of the previous
-      // mesh; cells are averaged over their (equally weighted) points. A
-      // hyperelastic material has eps_p = 0 everywhere.
+      // eps_p of the accepted step waits in old_states (see pack_history()),
+      // one value per quadrature point of the previous mesh; cells are averaged
+      // over their (equally weighted) points. A hyperelastic material has eps_p
+      // = 0 everywhere.
       if (old_states.n_scalars() == 0)
         return std::vector<double>(state->cloud.size(), 0.0);
-      const unsigned int  n_q = quadrature.size();
+      const unsigned int  n_q       = quadrature.size();
+      const unsigned int  n_scalars = old_states.n_scalars();
       std::vector<double> cell_values(state->mesh.cells.size(), 0.0);
       for (std::size_t c = 0; c < cell_values.size(); ++c)
         {
           for (unsigned int q = 0; q < n_q; ++q)
-            cell_values[c] += old_states.scalars[c * n_q + q];
+            cell_values[c] +=
+              old_states.scalars[(c * n_q + q) * n_scalars + plastic_strain];
           cell_values[c] /= n_q;
         }
       return remeshing::volume_weighted_nodal_average(state->cloud.X,
