@@ -531,7 +531,8 @@ namespace surfin
       // ---- Point removal (2.62) with the termination criterion (2.63),
       // Algorithm 1 lines 13-22, with the checks of 4.3.1.
 
-      // Every edge once (a < b) with the cells that share it.
+      // Every edge shorter than l_min once (a < b) with the cells that share
+      // it; only these can be removed.
       struct Edge
       {
         unsigned int                a, b;
@@ -543,13 +544,13 @@ namespace surfin
       {
         std::vector<std::tuple<unsigned int, unsigned int, unsigned int>>
           half_edges;
-        half_edges.reserve(3 * mesh.cells.size());
         for (unsigned int c = 0; c < mesh.cells.size(); ++c)
           for (unsigned int k = 0; k < 3; ++k)
             {
               const unsigned int a = mesh.cells[c][k],
                                  b = mesh.cells[c][(k + 1) % 3];
-              half_edges.emplace_back(std::min(a, b), std::max(a, b), c);
+              if (X[a].distance(X[b]) < l_min)
+                half_edges.emplace_back(std::min(a, b), std::max(a, b), c);
             }
         std::sort(half_edges.begin(), half_edges.end());
         for (const auto &[a, b, c] : half_edges)

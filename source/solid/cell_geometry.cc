@@ -1,48 +1,63 @@
-#include <deal.II/fe/fe_values.h>
+#include <deal.II/dofs/dof_accessor.h>
+#include <deal.II/grid/tria_accessor.h>
+#include <deal.II/grid/tria_iterator.h>
 
 #include <surfin/solid/cell_geometry.h>
+
+#include <cmath>
 
 namespace surfin
 {
   namespace solid
   {
     void
-    CellGeometryTable::reinit(const dealii::Mapping<2>    &mapping,
-                              const dealii::DoFHandler<2> &dof_handler,
+    CellGeometryTable::reinit(const dealii::DoFHandler<2> &dof_handler,
                               const dealii::Quadrature<2> &quadrature)
     {
       using namespace dealii;
       fe     = &dof_handler.get_fe();
       n_dofs = fe->n_dofs_per_cell();
       n_q    = quadrature.size();
-      FEValues<2>        fe_values(mapping,
-                            *fe,
-                            quadrature,
-                            update_values | update_gradients |
-                              update_JxW_values);
       const unsigned int n_cells =
         dof_handler.get_triangulation().n_active_cells();
       gradients.resize(std::size_t(n_cells) * n_q * n_dofs);
       jxw.resize(std::size_t(n_cells) * n_q);
+      // Lagrange shape values and reference gradients do not depend on the
+      // cell.
       values.resize(std::size_t(n_q) * n_dofs);
-      bool first = true;
+      std::vector<Tensor<1, 2>> reference_gradients(n_q * n_dofs);
+      for (unsigned int q = 0; q < n_q; ++q)
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          {
+            values[q * n_dofs + i] = fe->shape_value(i, quadrature.point(q));
+            reference_gradients[q * n_dofs + i] =
+              fe->shape_grad(i, quadrature.point(q));
+          }
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
-          fe_values.reinit(cell);
-          const std::size_t c = cell->active_cell_index();
+          // The affine map x = v0 + (v1 - v0) xi + (v2 - v0) eta of the
+          // straight-sided triangle: grad N = J^-T grad_ref N.
+          const Point<2>     v0    = cell->vertex(0);
+          const Tensor<1, 2> e1    = cell->vertex(1) - v0;
+          const Tensor<1, 2> e2    = cell->vertex(2) - v0;
+          const double       det_J = e1[0] * e2[1] - e2[0] * e1[1];
+          // J^-T = [[e2_y, -e1_y], [-e2_x, e1_x]] / det J.
+          const double a = e2[1] / det_J, b = -e1[1] / det_J,
+                       c = -e2[0] / det_J, d = e1[0] / det_J;
+          const std::size_t cell_index = cell->active_cell_index();
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              jxw[c * n_q + q] = fe_values.JxW(q);
+              jxw[cell_index * n_q + q] =
+                std::abs(det_J) * quadrature.weight(q);
               for (unsigned int i = 0; i < n_dofs; ++i)
                 {
-                  gradients[(c * n_q + q) * n_dofs + i] =
-                    fe_values.shape_grad(i, q);
-                  // Lagrange shape values do not depend on the cell.
-                  if (first)
-                    values[q * n_dofs + i] = fe_values.shape_value(i, q);
+                  const Tensor<1, 2> &g = reference_gradients[q * n_dofs + i];
+                  Tensor<1, 2>       &grad =
+                    gradients[(cell_index * n_q + q) * n_dofs + i];
+                  grad[0] = a * g[0] + b * g[1];
+                  grad[1] = c * g[0] + d * g[1];
                 }
             }
-          first = false;
         }
     }
 

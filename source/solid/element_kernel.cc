@@ -62,12 +62,12 @@ namespace surfin
     {
       const auto        &fe = geometry.get_fe();
       const unsigned int n  = fe.n_dofs_per_cell();
+      AssertIndexRange(n, max_dofs_per_cell + 1);
 
       const Tensor<2, 3> &F_n = history.F_history;
       k.dV0                   = geometry.JxW(q) / determinant(F_n);
-      k.G.resize(n);
-      k.F   = F_n;
-      k.phi = 0.0;
+      k.F                     = F_n;
+      k.phi                   = 0.0;
       for (unsigned int i = 0; i < n; ++i)
         {
           const unsigned int c = fe.system_to_component_index(i).first;
@@ -145,26 +145,34 @@ namespace surfin
       if (tangent)
         *tangent = 0;
 
-      std::vector<unsigned int> component(n);
+      // The displacement dofs with their component, and the phi dofs.
+      std::array<unsigned int, max_dofs_per_cell> u_dofs, component, phi_dofs;
+      unsigned int                                n_u = 0, n_phi = 0;
       for (unsigned int i = 0; i < n; ++i)
-        component[i] = fe.system_to_component_index(i).first;
+        {
+          const unsigned int c = fe.system_to_component_index(i).first;
+          if (c < 2)
+            {
+              u_dofs[n_u]    = i;
+              component[n_u] = c;
+              ++n_u;
+            }
+          else
+            phi_dofs[n_phi++] = i;
+        }
 
       PointKinematics k;
       Tensor<2, 3>    P;
       Tensor<4, 3>    A_material;
       // Tangent with respect to F of the stress paired with grad delta u
       // (in-plane part), and for P1P1 its derivative with respect to phi.
-      Tensor<4, 2> A;
-      Tensor<2, 2> dP_dphi;
-      Tensor<2, 2> F_inv_T_2d;
+      double A[2][2][2][2];
+      double dP_dphi[2][2];
 
       for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
         {
           kinematics(geometry, q, history[q], d, k);
           const Tensor<2, 3> F_inv_T = transpose(invert(k.F));
-          for (unsigned int a = 0; a < 2; ++a)
-            for (unsigned int b = 0; b < 2; ++b)
-              F_inv_T_2d[a][b] = F_inv_T[a][b];
 
           if (!mixed)
             {
@@ -187,79 +195,105 @@ namespace surfin
                               tangent ? &A_material : nullptr,
                               nullptr);
               if (tangent)
-                {
-                  Tensor<2, 3> A_F; // A_material : F
-                  for (unsigned int i = 0; i < 3; ++i)
-                    for (unsigned int J = 0; J < 3; ++J)
+                for (unsigned int i = 0; i < 2; ++i)
+                  for (unsigned int J = 0; J < 2; ++J)
+                    {
+                      // (A_material : F)_iJ, only in-plane iJ are needed.
+                      double A_F = 0;
                       for (unsigned int m = 0; m < 3; ++m)
                         for (unsigned int N = 0; N < 3; ++N)
-                          A_F[i][J] += A_material[i][J][m][N] * k.F[m][N];
-                  for (unsigned int i = 0; i < 2; ++i)
-                    for (unsigned int J = 0; J < 2; ++J)
-                      {
-                        for (unsigned int kk = 0; kk < 2; ++kk)
-                          for (unsigned int L = 0; L < 2; ++L)
-                            A[i][J][kk][L] =
-                              c * (A_material[i][J][kk][L] -
-                                   A_F[i][J] * F_inv_T[kk][L] / 3.0);
-                        dP_dphi[i][J] = c * A_F[i][J] / (3.0 * k.phi);
-                      }
-                }
+                          A_F += A_material[i][J][m][N] * k.F[m][N];
+                      for (unsigned int kk = 0; kk < 2; ++kk)
+                        for (unsigned int L = 0; L < 2; ++L)
+                          A[i][J][kk][L] = c * (A_material[i][J][kk][L] -
+                                                A_F * F_inv_T[kk][L] / 3.0);
+                      dP_dphi[i][J] = c * A_F / (3.0 * k.phi);
+                    }
             }
 
           // Acceleration of the implicit Euler scheme (2.22).
           Tensor<1, 2> acceleration;
           if (moving)
-            for (unsigned int i = 0; i < n; ++i)
-              if (component[i] < 2)
-                acceleration[component[i]] +=
+            for (unsigned int a = 0; a < n_u; ++a)
+              {
+                const unsigned int i = u_dofs[a];
+                acceleration[component[a]] +=
                   geometry.shape_value(i, q) *
                   ((d[i] - d_old[i]) / dt - velocity[i]) / dt;
+              }
 
           const double dV0 = k.dV0;
-          for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int a = 0; a < n_u; ++a)
             {
-              const unsigned int ci  = component[i];
+              const unsigned int  i  = u_dofs[a];
+              const unsigned int  ci = component[a];
+              const Tensor<1, 2> &G  = k.G[i];
+              double              r  = P[ci][0] * G[0] + P[ci][1] * G[1];
+              if (rho != 0.0)
+                r += rho * geometry.shape_value(i, q) *
+                     (acceleration[ci] - settings_.body_force[ci]);
+              residual[i] += r * dV0;
+            }
+          for (unsigned int a = 0; a < n_phi; ++a)
+            {
+              const unsigned int i   = phi_dofs[a];
               const double       N_i = geometry.shape_value(i, q);
-              if (ci < 2)
-                {
-                  double r = P[ci][0] * k.G[i][0] + P[ci][1] * k.G[i][1];
-                  if (rho != 0.0)
-                    r +=
-                      rho * N_i * (acceleration[ci] - settings_.body_force[ci]);
-                  residual[i] += r * dV0;
-                }
-              else
-                residual[i] +=
-                  (N_i * (k.phi - k.J) + s * (N_i - 1.0 / 3.0) * k.phi) * dV0;
+              residual[i] +=
+                (N_i * (k.phi - k.J) + s * (N_i - 1.0 / 3.0) * k.phi) * dV0;
+            }
+          if (!tangent)
+            continue;
 
-              if (!tangent)
-                continue;
-              for (unsigned int j = 0; j < n; ++j)
+          for (unsigned int a = 0; a < n_u; ++a)
+            {
+              const unsigned int  i  = u_dofs[a];
+              const unsigned int  ci = component[a];
+              const Tensor<1, 2> &G  = k.G[i];
+              // G_i . A[ci] for both components of the other dof.
+              double GA[2][2];
+              for (unsigned int kk = 0; kk < 2; ++kk)
+                for (unsigned int L = 0; L < 2; ++L)
+                  GA[kk][L] =
+                    (G[0] * A[ci][0][kk][L] + G[1] * A[ci][1][kk][L]) * dV0;
+              const double mass_i =
+                moving ? rho * geometry.shape_value(i, q) / (dt * dt) * dV0
+                       : 0.0;
+              for (unsigned int b = 0; b < n_u; ++b)
                 {
-                  const unsigned int cj  = component[j];
-                  const double       N_j = geometry.shape_value(j, q);
-                  double             K   = 0.0;
-                  if (ci < 2 && cj < 2)
-                    {
-                      for (unsigned int J = 0; J < 2; ++J)
-                        for (unsigned int L = 0; L < 2; ++L)
-                          K += k.G[i][J] * A[ci][J][cj][L] * k.G[j][L];
-                      if (moving && ci == cj)
-                        K += rho * N_i * N_j / (dt * dt);
-                    }
-                  else if (ci < 2)
-                    K = (dP_dphi[ci][0] * k.G[i][0] +
-                         dP_dphi[ci][1] * k.G[i][1]) *
-                        N_j;
-                  else if (cj < 2)
-                    K = -N_i * k.J *
-                        (F_inv_T_2d[cj][0] * k.G[j][0] +
-                         F_inv_T_2d[cj][1] * k.G[j][1]);
-                  else
-                    K = N_i * N_j + s * (N_i - 1.0 / 3.0) * N_j;
-                  (*tangent)(i, j) += K * dV0;
+                  const unsigned int  j  = u_dofs[b];
+                  const unsigned int  cj = component[b];
+                  const Tensor<1, 2> &Gj = k.G[j];
+                  double              K = GA[cj][0] * Gj[0] + GA[cj][1] * Gj[1];
+                  if (moving && ci == cj)
+                    K += mass_i * geometry.shape_value(j, q);
+                  (*tangent)(i, j) += K;
                 }
+              if (mixed)
+                {
+                  const double dP_G =
+                    (dP_dphi[ci][0] * G[0] + dP_dphi[ci][1] * G[1]) * dV0;
+                  for (unsigned int b = 0; b < n_phi; ++b)
+                    (*tangent)(i, phi_dofs[b]) +=
+                      dP_G * geometry.shape_value(phi_dofs[b], q);
+                }
+            }
+          for (unsigned int a = 0; a < n_phi; ++a)
+            {
+              const unsigned int i   = phi_dofs[a];
+              const double       N_i = geometry.shape_value(i, q);
+              const double       JN  = -N_i * k.J * dV0;
+              for (unsigned int b = 0; b < n_u; ++b)
+                {
+                  const unsigned int  j  = u_dofs[b];
+                  const unsigned int  cj = component[b];
+                  const Tensor<1, 2> &Gj = k.G[j];
+                  (*tangent)(i, j) +=
+                    JN * (F_inv_T[cj][0] * Gj[0] + F_inv_T[cj][1] * Gj[1]);
+                }
+              const double stabilised = (N_i + s * (N_i - 1.0 / 3.0)) * dV0;
+              for (unsigned int b = 0; b < n_phi; ++b)
+                (*tangent)(i, phi_dofs[b]) +=
+                  stabilised * geometry.shape_value(phi_dofs[b], q);
             }
         }
     }

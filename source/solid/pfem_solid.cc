@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -382,7 +383,7 @@ namespace surfin
       // step's first assembly (or the output of the initial state).
       if (!cell_geometry_valid)
         {
-          cell_geometry.reinit(mapping, dof_handler, quadrature);
+          cell_geometry.reinit(dof_handler, quadrature);
           cell_geometry_valid = true;
         }
       return cell_geometry.cell(active_cell_index);
@@ -470,9 +471,29 @@ namespace surfin
         norms[dof_is_displacement[i] ? 0 : 1] += system_rhs[i] * system_rhs[i];
       norms[0] = std::sqrt(norms[0]);
       norms[1] = std::sqrt(norms[1]);
+
+      // The linear system with the phi equations weighted by phi_weight().
+      if (parameters.element == ElementType::p1p1)
+        for (unsigned int i = 0; i < system_rhs.size(); ++i)
+          if (!dof_is_displacement[i])
+            {
+              system_rhs[i] *= phi_weight();
+              if (with_matrix)
+                for (auto entry = system_matrix.begin(i);
+                     entry != system_matrix.end(i);
+                     ++entry)
+                  entry->value() *= phi_weight();
+            }
       if (!std::isfinite(norms[0]) || !std::isfinite(norms[1]))
         throw StepFailure("the residual is not finite");
       return norms;
+    }
+
+
+    double
+    PFEMSolid::phi_weight() const
+    {
+      return parameters.material.moduli.bulk_modulus;
     }
 
 
@@ -482,6 +503,10 @@ namespace surfin
       std::array<double, 2> reference = {{0.0, 0.0}}, previous = reference,
                             before_previous = reference;
       dealii::Vector<double> delta(dof_handler.n_dofs());
+      const auto             threshold = [&](const unsigned int block) {
+        return std::max(parameters.relative_tolerance * reference[block],
+                        parameters.absolute_tolerance);
+      };
       // Solve with GMRES preconditioned by the LU factors of an earlier
       // tangent (it changes little from one iteration or step to the next)
       // and refactorise only where there are none or GMRES stalls. Where
@@ -510,10 +535,7 @@ namespace surfin
                   previous[b] * previous[b] * previous[b] /
                   (before_previous[b] * before_previous[b]);
                 predicted_converged =
-                  predicted_converged &&
-                  predicted <=
-                    0.1 * std::max(parameters.relative_tolerance * reference[b],
-                                   parameters.absolute_tolerance);
+                  predicted_converged && predicted <= 0.1 * threshold(b);
               }
           // Where the last correction inverts an element (typical right
           // after a remesh changed the connectivity), step back half of it,
@@ -536,6 +558,11 @@ namespace surfin
               }
           if (iteration == 0)
             reference = norms;
+          if (iteration == 1)
+            for (unsigned int b = 0; b < 2; ++b)
+              quadratic_rate[b] = reference[b] > 0
+                                    ? norms[b] / (reference[b] * reference[b])
+                                    : 0.0;
           if (parameters.verbose_newton)
             {
               std::ostringstream line;
@@ -551,11 +578,7 @@ namespace surfin
               bool converged = true, stagnated = true, small = true;
               for (unsigned int b = 0; b < 2; ++b)
                 {
-                  converged =
-                    converged &&
-                    norms[b] <=
-                      std::max(parameters.relative_tolerance * reference[b],
-                               parameters.absolute_tolerance);
+                  converged = converged && norms[b] <= threshold(b);
                   stagnated = stagnated && norms[b] >= 0.2 * previous[b];
                   small     = small && norms[b] <= 1e-6 * reference[b];
                 }
@@ -589,13 +612,42 @@ namespace surfin
             break;
 
           {
-            dealii::TimerOutput::Scope timer(computing_timer, "solve");
-            bool                       solved = false;
+            dealii::TimerOutput::Scope  timer(computing_timer, "solve");
+            const std::array<double, 2> block_weight = {{1.0, phi_weight()}};
+            bool                        solved       = false;
             if (tangent_lu_valid && parameters.gmres_iterations > 0)
               {
+                // An inexact Newton step: once the iteration converges
+                // quadratically, the linear residual need only be small
+                // against the residual the next iterate will have, C r^2
+                // with the rate C from this step's last two iterations (in
+                // the first iteration from the last step's first two), but
+                // no smaller than the convergence threshold. Far from the
+                // solution (C r not small) the solve stays strict.
+                const double rhs_norm  = system_rhs.l2_norm();
+                double       tolerance = parameters.gmres_tolerance * rhs_norm;
+                double       next      = std::numeric_limits<double>::max();
+                bool         quadratic = true;
+                for (unsigned int b = 0; b < 2; ++b)
+                  if (norms[b] > 0)
+                    {
+                      const double rate =
+                        iteration == 0 ? quadratic_rate[b]
+                        : before_previous[b] > 0
+                          ? norms[b] / (before_previous[b] * before_previous[b])
+                          : 0.0;
+                      quadratic =
+                        quadratic && rate > 0 && rate * norms[b] <= 1e-2;
+                      next = std::min(next,
+                                      block_weight[b] *
+                                        std::max(rate * norms[b] * norms[b],
+                                                 threshold(b)));
+                    }
+                if (quadratic)
+                  tolerance =
+                    std::max(tolerance, std::min(0.1 * next, 1e-3 * rhs_norm));
                 dealii::SolverControl control(parameters.gmres_iterations,
-                                              parameters.gmres_tolerance *
-                                                system_rhs.l2_norm(),
+                                              tolerance,
                                               false,
                                               false);
                 dealii::SolverGMRES<dealii::Vector<double>> gmres(

@@ -141,7 +141,14 @@ namespace surfin
                           Patterns::Double(0),
                           "Relative residual of the GMRES solve with reused "
                           "LU factors (small enough to keep Newton's "
-                          "quadratic convergence).");
+                          "quadratic convergence). Once the Newton iteration "
+                          "converges quadratically, GMRES stops earlier: at a "
+                          "tenth of the residual the next Newton iterate "
+                          "will have (C r^2, with the rate C of this step's "
+                          "last two iterations, in the first iteration of the "
+                          "last step's first two), but not below a tenth of "
+                          "the convergence threshold, and never above 1e-3 "
+                          "relative.");
         prm.declare_entry("verbose",
                           "false",
                           Patterns::Bool(),

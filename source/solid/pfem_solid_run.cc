@@ -224,8 +224,10 @@ namespace surfin
                     {
                       write_restart();
                       // A run resumed from this file starts without LU
-                      // factors; this one then refreshes them too.
+                      // factors and convergence rate; this one then
+                      // refreshes them too.
                       tangent_lu_valid = false;
+                      quadratic_rate   = {{0.0, 0.0}};
                     }
                 }
 
@@ -266,6 +268,7 @@ namespace surfin
               good = *state;
               setup_system();
               tangent_lu_valid = false;
+              quadratic_rate   = {{0.0, 0.0}};
               // The step line leaves the stream at a fixed precision of 1.
               std::cout << std::defaultfloat << std::setprecision(8)
                         << "step at t = " << target << " failed ("

@@ -1,12 +1,14 @@
 // The element tangent of TRI3, TRI6 and P1P1 (updated Lagrangian on B_n with
 // a non-trivial history F_n, inertia on) equals the central finite
 // difference of the element residual, and the residual vanishes in the
-// stress-free state; for Neo-Hooke and for J2 plasticity in plastic flow from
-// a plastic history (F_p, eps_p).
+// stress-free state (the cell geometry, computed from the vertices, is first
+// compared with FEValues); for Neo-Hooke and for J2 plasticity in plastic flow
+// from a plastic history (F_p, eps_p).
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/grid/tria.h>
 
@@ -44,10 +46,32 @@ namespace
                                          1);
     DoFHandler<2> dof_handler(tria);
     dof_handler.distribute_dofs(*fe);
-    MappingFE<2>                     mapping(FE_SimplexP<2>(1));
     surfin::solid::CellGeometryTable geometry_table;
-    geometry_table.reinit(mapping, dof_handler, three_point_triangle_rule());
+    geometry_table.reinit(dof_handler, three_point_triangle_rule());
     const auto geometry = geometry_table.cell(0);
+
+    // The table's shape values, gradients and JxW from the affine map are
+    // those of FEValues with the linear simplex mapping.
+    MappingFE<2> mapping(FE_SimplexP<2>(1));
+    FEValues<2>  fe_values(mapping,
+                          *fe,
+                          three_point_triangle_rule(),
+                          update_values | update_gradients | update_JxW_values);
+    fe_values.reinit(dof_handler.begin_active());
+    double geometry_error = 0;
+    for (unsigned int q = 0; q < 3; ++q)
+      {
+        geometry_error = std::max(geometry_error,
+                                  std::abs(geometry.JxW(q) - fe_values.JxW(q)));
+        for (unsigned int i = 0; i < fe->n_dofs_per_cell(); ++i)
+          geometry_error = std::max(
+            {geometry_error,
+             std::abs(geometry.shape_value(i, q) - fe_values.shape_value(i, q)),
+             (geometry.shape_grad(i, q) - fe_values.shape_grad(i, q)).norm()});
+      }
+    std::cout << element_type_name(type)
+              << ": cell geometry equals FEValues to 1e-13: "
+              << (geometry_error < 1e-13 ? "yes" : "no") << std::endl;
 
     ElementSettings settings;
     settings.type = type;

@@ -5,7 +5,6 @@
 #include <deal.II/base/tensor.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe.h>
-#include <deal.II/fe/mapping.h>
 
 #include <vector>
 
@@ -58,17 +57,21 @@ namespace surfin
      * CellGeometry of every cell of a mesh. The updated-Lagrangian solver
      * integrates on the mesh of the step's start B_n, which stays fixed
      * through the step's Newton iterations, the history update and the
-     * output; evaluating FEValues once per mesh configuration instead of in
-     * every pass over the cells saves most of its cost (the simplex mapping
-     * of deal.II 9.4 is general, not specialised to affine triangles).
+     * output, so the table is evaluated once per mesh configuration
+     * instead of in every pass over the cells. The cells are straight-sided
+     * triangles (also for TRI6, whose mid-edge nodes sit on the straight
+     * edges after each remesh), so the map from the reference triangle is
+     * affine and the gradients come from the three vertices directly; that
+     * is what FEValues with the linear simplex mapping computes, at a fifth
+     * of its cost (deal.II 9.4's simplex mapping is general, not specialised
+     * to affine triangles).
      */
     class CellGeometryTable
     {
     public:
       /// Evaluate on every active cell of @p dof_handler.
       void
-      reinit(const dealii::Mapping<2>    &mapping,
-             const dealii::DoFHandler<2> &dof_handler,
+      reinit(const dealii::DoFHandler<2> &dof_handler,
              const dealii::Quadrature<2> &quadrature);
 
       /// The geometry of the cell with this active cell index.

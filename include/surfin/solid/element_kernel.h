@@ -8,6 +8,7 @@
 #include <surfin/materials/solid_material.h>
 #include <surfin/solid/cell_geometry.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -141,14 +142,18 @@ namespace surfin
     private:
       ElementSettings settings_;
 
+      /// The most dofs of a cell (TRI6: six nodes with two components).
+      static constexpr unsigned int max_dofs_per_cell = 12;
+
       /// Deformation at one quadrature point.
       struct PointKinematics
       {
-        dealii::Tensor<2, 3>              F;
-        double                            J;
-        double                            phi;
-        double                            dV0;
-        std::vector<dealii::Tensor<1, 2>> G;
+        dealii::Tensor<2, 3> F;
+        double               J;
+        double               phi;
+        double               dV0;
+        /// G_A of the displacement dofs (unused entries for phi dofs).
+        std::array<dealii::Tensor<1, 2>, max_dofs_per_cell> G;
       };
 
       void

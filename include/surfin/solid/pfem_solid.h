@@ -19,6 +19,7 @@
 #include <surfin/solid/sparse_lu.h>
 #include <surfin/transfer/state_transfer.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -167,7 +168,12 @@ namespace surfin
       SparseLU tangent_lu;
       /// Whether tangent_lu holds factors of a tangent with the present
       /// numbering of the unknowns.
-      bool                   tangent_lu_valid = false;
+      bool tangent_lu_valid = false;
+      /// Per block (u, phi) r_1 / r_0^2 of the first Newton iteration of the
+      /// last step (0: unknown), which sets the GMRES tolerance of the next
+      /// step's first iteration. Forgotten with the LU factors after a
+      /// restart file and a rollback.
+      std::array<double, 2>  quadratic_rate = {{0.0, 0.0}};
       dealii::Vector<double> system_rhs;
       /// The element residuals of the last assembly summed without the
       /// constraints (internal and inertia forces per dof).
@@ -230,9 +236,21 @@ namespace surfin
       double
       make_constraints(const double time);
       /// Condensed Newton system; returns the residual norms of the
-      /// displacement and the phi blocks.
+      /// displacement and the phi blocks. The phi equations of the system
+      /// (not of the norms) are weighted by phi_weight().
       std::array<double, 2>
       assemble(const double time, const double dt, const bool with_matrix);
+      /**
+       * Weight of the phi equations in the linear system: GMRES measures
+       * the residual in the Euclidean norm of both blocks together, and the
+       * phi equations (a volume) are two orders of magnitude smaller than
+       * the force equations, so a tolerance on the sum would not see them;
+       * weighted with the bulk modulus they are forces too. The weight is
+       * constant, so reused LU factors are those of the same weighted
+       * system.
+       */
+      double
+      phi_weight() const;
       /// Newton iterations of one step; throws StepFailure.
       unsigned int
       solve_step(const double time, const double dt);
