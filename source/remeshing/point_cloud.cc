@@ -230,33 +230,43 @@ namespace surfin
     std::vector<double>
     average_neighbour_distance(const std::vector<Point2> &X, const Mesh &mesh)
     {
-      // Every edge once, although interior edges belong to two cells.
-      std::vector<std::array<unsigned int, 2>> edges;
-      edges.reserve(3 * mesh.cells.size());
+      // The neighbours of each point (every cell gives each of its corners
+      // the other two), in compressed rows; interior edges come twice.
+      std::vector<unsigned int> row_start(X.size() + 1, 0);
+      for (const auto &cell : mesh.cells)
+        for (const unsigned int p : cell)
+          {
+            AssertIndexRange(p, X.size());
+            row_start[p + 1] += 2;
+          }
+      for (std::size_t p = 0; p < X.size(); ++p)
+        row_start[p + 1] += row_start[p];
+      std::vector<unsigned int> neighbours(row_start.back());
+      std::vector<unsigned int> fill(row_start.begin(), row_start.end() - 1);
       for (const auto &cell : mesh.cells)
         for (unsigned int k = 0; k < 3; ++k)
           {
-            const unsigned int a = cell[k], b = cell[(k + 1) % 3];
-            AssertIndexRange(a, X.size());
-            edges.push_back({{std::min(a, b), std::max(a, b)}});
+            const unsigned int p  = cell[k];
+            neighbours[fill[p]++] = cell[(k + 1) % 3];
+            neighbours[fill[p]++] = cell[(k + 2) % 3];
           }
-      std::sort(edges.begin(), edges.end());
-      edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
 
-      std::vector<double>       d_avg(X.size(), 0.);
-      std::vector<unsigned int> n_neighbours(X.size(), 0);
-      for (const auto &edge : edges)
+      // Each neighbour once, in increasing order (the summation order does
+      // not depend on the order of the cells).
+      std::vector<double> d_avg(X.size(), 0.);
+      for (std::size_t p = 0; p < X.size(); ++p)
         {
-          const double length = X[edge[0]].distance(X[edge[1]]);
-          for (const unsigned int p : edge)
-            {
-              d_avg[p] += length;
-              ++n_neighbours[p];
-            }
+          const auto begin = neighbours.begin() + row_start[p];
+          const auto end   = neighbours.begin() + row_start[p + 1];
+          std::sort(begin, end);
+          const auto   unique_end = std::unique(begin, end);
+          unsigned int n          = 0;
+          for (auto q = begin; q != unique_end; ++q, ++n)
+            d_avg[p] += X[std::min<std::size_t>(p, *q)].distance(
+              X[std::max<std::size_t>(p, *q)]);
+          if (n > 0)
+            d_avg[p] /= n;
         }
-      for (unsigned int p = 0; p < X.size(); ++p)
-        if (n_neighbours[p] > 0)
-          d_avg[p] /= n_neighbours[p];
       return d_avg;
     }
   } // namespace remeshing
