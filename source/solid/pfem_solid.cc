@@ -448,7 +448,20 @@ namespace surfin
         for (unsigned int i = 0; i < n; ++i)
           internal_forces[dofs[i]] += cell_residual[i];
         cell_residual *= -1.0;
-        if (with_matrix)
+        // Cells without constrained dofs add directly: what
+        // distribute_local_to_global() does for them, without its sorting
+        // and bookkeeping.
+        bool constrained = false;
+        for (const auto dof : dofs)
+          constrained = constrained || constraints.is_constrained(dof);
+        if (!constrained)
+          {
+            if (with_matrix)
+              system_matrix.add(dofs, cell_matrix);
+            for (unsigned int i = 0; i < n; ++i)
+              system_rhs[dofs[i]] += cell_residual[i];
+          }
+        else if (with_matrix)
           constraints.distribute_local_to_global(
             cell_matrix, cell_residual, dofs, system_matrix, system_rhs, true);
         else

@@ -62,9 +62,11 @@ namespace surfin
      * triangles (also for TRI6, whose mid-edge nodes sit on the straight
      * edges after each remesh), so the map from the reference triangle is
      * affine and the gradients come from the three vertices directly; that
-     * is what FEValues with the linear simplex mapping computes, at a fifth
-     * of its cost (deal.II 9.4's simplex mapping is general, not specialised
-     * to affine triangles).
+     * is what FEValues with the linear simplex mapping computes (test
+     * solid/element_tangent), at a fraction of its cost: deal.II 9.4's
+     * simplex mapping is general, not specialised to affine triangles (in a
+     * profile of the 32x32 P1P1 block the table fell from 2.4 % of the run
+     * to below 0.4 %).
      */
     class CellGeometryTable
     {
