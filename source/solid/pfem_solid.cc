@@ -8,6 +8,7 @@
 
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
+#include <surfin/solid/inexact_newton.h>
 #include <surfin/solid/pfem_solid.h>
 
 #include <chrono>
@@ -16,7 +17,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -625,40 +625,29 @@ namespace surfin
             break;
 
           {
-            dealii::TimerOutput::Scope  timer(computing_timer, "solve");
-            const std::array<double, 2> block_weight = {{1.0, phi_weight()}};
-            bool                        solved       = false;
+            dealii::TimerOutput::Scope timer(computing_timer, "solve");
+            bool                       solved = false;
             if (tangent_lu_valid && parameters.gmres_iterations > 0)
               {
-                // An inexact Newton step: once the iteration converges
-                // quadratically, the linear residual need only be small
-                // against the residual the next iterate will have, C r^2
-                // with the rate C from this step's last two iterations (in
-                // the first iteration from the last step's first two), but
-                // no smaller than the convergence threshold. Far from the
-                // solution (C r not small) the solve stays strict.
-                const double rhs_norm  = system_rhs.l2_norm();
-                double       tolerance = parameters.gmres_tolerance * rhs_norm;
-                double       next      = std::numeric_limits<double>::max();
-                bool         quadratic = true;
+                // An inexact Newton step, with the rate of quadratic
+                // convergence of this step's last two iterations (in the
+                // first iteration that of the last step's first two).
+                std::array<NewtonBlock, 2> blocks;
                 for (unsigned int b = 0; b < 2; ++b)
-                  if (norms[b] > 0)
-                    {
-                      const double rate =
-                        iteration == 0 ? quadratic_rate[b]
-                        : before_previous[b] > 0
-                          ? norms[b] / (before_previous[b] * before_previous[b])
-                          : 0.0;
-                      quadratic =
-                        quadratic && rate > 0 && rate * norms[b] <= 1e-2;
-                      next = std::min(next,
-                                      block_weight[b] *
-                                        std::max(rate * norms[b] * norms[b],
-                                                 threshold(b)));
-                    }
-                if (quadratic)
-                  tolerance =
-                    std::max(tolerance, std::min(0.1 * next, 1e-3 * rhs_norm));
+                  {
+                    blocks[b].residual = norms[b];
+                    blocks[b].rate =
+                      iteration == 0 ? quadratic_rate[b]
+                      : before_previous[b] > 0
+                        ? norms[b] / (before_previous[b] * before_previous[b])
+                        : 0.0;
+                    blocks[b].threshold = threshold(b);
+                    blocks[b].weight    = b == 0 ? 1.0 : phi_weight();
+                  }
+                const double tolerance =
+                  inexact_newton_tolerance(parameters.gmres_tolerance,
+                                           system_rhs.l2_norm(),
+                                           blocks);
                 dealii::SolverControl control(parameters.gmres_iterations,
                                               tolerance,
                                               false,
