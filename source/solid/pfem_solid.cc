@@ -503,6 +503,14 @@ namespace surfin
     }
 
 
+    void
+    PFEMSolid::forget_solver_history()
+    {
+      tangent_lu_valid = false;
+      quadratic_rate   = {{0.0, 0.0}};
+    }
+
+
     double
     PFEMSolid::phi_weight() const
     {

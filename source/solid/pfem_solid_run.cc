@@ -223,11 +223,8 @@ namespace surfin
                   if (s.output_index % parameters.restart_every == 0)
                     {
                       write_restart();
-                      // A run resumed from this file starts without LU
-                      // factors and convergence rate; this one then
-                      // refreshes them too.
-                      tangent_lu_valid = false;
-                      quadratic_rate   = {{0.0, 0.0}};
+                      // A run resumed from this file has no solver history.
+                      forget_solver_history();
                     }
                 }
 
@@ -267,8 +264,7 @@ namespace surfin
               ++state->n_rollbacks;
               good = *state;
               setup_system();
-              tangent_lu_valid = false;
-              quadratic_rate   = {{0.0, 0.0}};
+              forget_solver_history();
               // The step line leaves the stream at a fixed precision of 1.
               std::cout << std::defaultfloat << std::setprecision(8)
                         << "step at t = " << target << " failed ("

@@ -251,6 +251,12 @@ namespace surfin
        */
       double
       phi_weight() const;
+      /// Drop the reused LU factors and the last step's convergence rate,
+      /// what the linear solves carry over from earlier steps: after a
+      /// restart file (a run resumed from it has neither, and the
+      /// uninterrupted run must solve as it does) and after a rollback.
+      void
+      forget_solver_history();
       /// Newton iterations of one step; throws StepFailure.
       unsigned int
       solve_step(const double time, const double dt);
