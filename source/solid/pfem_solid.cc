@@ -890,6 +890,9 @@ namespace surfin
       RemeshStatistics statistics;
       // FEM, and PFEM steps without a connectivity change, keep the cells.
       bool same_cells = !parameters.remesh;
+      // For each new cell the index of the previous cell with the same
+      // points, if the remesh kept it.
+      std::vector<unsigned int> kept_cell_origin;
       {
         dealii::TimerOutput::Scope timer(computing_timer, "remeshing");
         if (parameters.remesh)
@@ -899,11 +902,12 @@ namespace surfin
               remeshing::average_neighbour_distance(cloud.X, s.mesh);
 
             // Point insertion and removal (Algorithm 1) on the previous
-            // mesh; the previous cells in the new numbering, to count the
-            // changed ones.
+            // mesh; the previous cells in the new numbering with their
+            // index, to find the kept ones.
             std::vector<std::array<unsigned int, 2>> constrained_edges =
               s.mesh.boundary_edges;
-            std::vector<std::array<unsigned int, 3>> old_cells;
+            std::vector<std::pair<std::array<unsigned int, 3>, unsigned int>>
+              old_cells;
             if (parameters.point_adaptivity.enable)
               {
                 const auto result =
@@ -915,24 +919,25 @@ namespace surfin
                 statistics.n_removed  = result.n_removed();
                 constrained_edges     = result.boundary_edges;
                 // Kept points keep their order, so mapped cells stay
-                // canonical.
-                for (const auto &cell : s.mesh.cells)
+                // canonical and sorted.
+                for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
                   {
                     std::array<unsigned int, 3> mapped;
                     bool                        kept = true;
                     for (unsigned int v = 0; v < 3; ++v)
                       {
-                        mapped[v] = result.new_index[cell[v]];
+                        mapped[v] = result.new_index[s.mesh.cells[c][v]];
                         kept      = kept && mapped[v] !=
                                          dealii::numbers::invalid_unsigned_int;
                       }
                     if (kept)
-                      old_cells.push_back(mapped);
+                      old_cells.emplace_back(mapped, c);
                   }
               }
             else
-              old_cells = s.mesh.cells;
-            std::sort(old_cells.begin(), old_cells.end());
+              // Canonical meshes are sorted.
+              for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
+                old_cells.emplace_back(s.mesh.cells[c], c);
 
             remeshing::Mesh mesh;
             try
@@ -953,9 +958,19 @@ namespace surfin
             if (mesh.cells.empty())
               throw StepFailure("the alpha shape rejects every triangle");
 
-            for (const auto &cell : mesh.cells)
-              if (!std::binary_search(old_cells.begin(), old_cells.end(), cell))
-                ++statistics.n_changed_cells;
+            kept_cell_origin.assign(mesh.cells.size(),
+                                    dealii::numbers::invalid_unsigned_int);
+            for (unsigned int c = 0; c < mesh.cells.size(); ++c)
+              {
+                const auto old =
+                  std::lower_bound(old_cells.begin(),
+                                   old_cells.end(),
+                                   std::make_pair(mesh.cells[c], 0u));
+                if (old != old_cells.end() && old->first == mesh.cells[c])
+                  kept_cell_origin[c] = old->second;
+                else
+                  ++statistics.n_changed_cells;
+              }
 
             // Points the alpha shape left without a cell leave the body.
             std::vector<bool> used(cloud.size(), false);
@@ -999,9 +1014,19 @@ namespace surfin
             transferred.tensor_kinds = old_states.tensor_kinds;
             transferred.scalar_kinds = old_states.scalar_kinds;
             transferred.positions    = quadrature_points(nullptr);
+            // The quadrature points of a kept cell are those of its
+            // previous self (canonical cells keep their vertex order).
+            const unsigned int        n_q = quadrature.size();
+            std::vector<unsigned int> candidates(
+              transferred.n_points(), dealii::numbers::invalid_unsigned_int);
+            for (unsigned int c = 0; c < kept_cell_origin.size(); ++c)
+              if (kept_cell_origin[c] != dealii::numbers::invalid_unsigned_int)
+                for (unsigned int q = 0; q < n_q; ++q)
+                  candidates[c * n_q + q] = kept_cell_origin[c] * n_q + q;
             transfer::transfer_states(parameters.transfer,
                                       old_states,
-                                      transferred);
+                                      transferred,
+                                      candidates);
             states = &transferred;
           }
         unpack_history(*states, s.history);

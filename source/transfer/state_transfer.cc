@@ -9,10 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <limits>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <utility>
 
 namespace surfin
@@ -330,6 +331,363 @@ namespace surfin
                 : linear_interpolation(values, weights);
           }
       }
+      /// The Delaunay triangulation of the old points @p indices, each
+      /// vertex knowing its index. The range insert sorts the points
+      /// spatially, which makes the construction fast.
+      BackgroundTriangulation
+      make_background(const std::vector<dealii::Point<2>> &positions,
+                      const std::vector<unsigned int>     &indices)
+      {
+        std::vector<std::pair<CGALPoint, unsigned int>> indexed_points;
+        indexed_points.reserve(indices.size());
+        for (const unsigned int i : indices)
+          indexed_points.emplace_back(CGALPoint(positions[i][0],
+                                                positions[i][1]),
+                                      i);
+        return BackgroundTriangulation(indexed_points.begin(),
+                                       indexed_points.end());
+      }
+
+
+      /// Points sorted into the cells of a uniform grid over their bounding
+      /// box, about one point per cell.
+      class PointGrid
+      {
+      public:
+        PointGrid(const std::vector<dealii::Point<2>> &positions,
+                  const std::pair<dealii::Point<2>, dealii::Point<2>> &box)
+            : origin(box.first)
+        {
+          const dealii::Tensor<1, 2> extent = box.second - box.first;
+          const double               n      = positions.size();
+          // A degenerate box (points on a line) has no area to share out.
+          size = std::max({std::sqrt(extent[0] * extent[1] / n),
+                           extent.norm() / n,
+                           std::numeric_limits<double>::min()});
+          for (unsigned int d = 0; d < 2; ++d)
+            n_cells[d] = static_cast<unsigned int>(extent[d] / size) + 1;
+
+          // A counting sort by cell.
+          cell_start.assign(n_cells[0] * n_cells[1] + 1, 0);
+          for (const auto &x : positions)
+            ++cell_start[cell_of(x) + 1];
+          std::partial_sum(cell_start.begin(),
+                           cell_start.end(),
+                           cell_start.begin());
+          sorted_points.resize(positions.size());
+          std::vector<unsigned int> next(cell_start.begin(),
+                                         cell_start.end() - 1);
+          for (unsigned int i = 0; i < positions.size(); ++i)
+            sorted_points[next[cell_of(positions[i])]++] = i;
+        }
+
+        double
+        cell_size() const
+        {
+          return size;
+        }
+
+        /// The points in the cells at most @p rings cells away from the cell
+        /// of one of the points @p queries of @p query_positions. They
+        /// include all points closer to a query point than rings *
+        /// cell_size().
+        std::vector<unsigned int>
+        points_near(const std::vector<dealii::Point<2>> &query_positions,
+                    const std::vector<std::size_t>      &queries,
+                    const unsigned int                   rings) const
+        {
+          std::vector<bool> selected(n_cells[0] * n_cells[1], false);
+          for (const std::size_t q : queries)
+            {
+              const auto center = cell_coordinates(query_positions[q]);
+              for (int i = center[0] - int(rings); i <= center[0] + int(rings);
+                   ++i)
+                for (int j = center[1] - int(rings);
+                     j <= center[1] + int(rings);
+                     ++j)
+                  if (i >= 0 && j >= 0 && i < int(n_cells[0]) &&
+                      j < int(n_cells[1]))
+                    selected[j * n_cells[0] + i] = true;
+            }
+          std::vector<unsigned int> points;
+          for (unsigned int c = 0; c < selected.size(); ++c)
+            if (selected[c])
+              points.insert(points.end(),
+                            sorted_points.begin() + cell_start[c],
+                            sorted_points.begin() + cell_start[c + 1]);
+          return points;
+        }
+
+      private:
+        /// The cell of @p x, clamped to the grid (query points may lie
+        /// outside the box).
+        std::array<int, 2>
+        cell_coordinates(const dealii::Point<2> &x) const
+        {
+          std::array<int, 2> ij;
+          for (unsigned int d = 0; d < 2; ++d)
+            ij[d] = static_cast<int>(std::clamp(
+              std::floor((x[d] - origin[d]) / size), 0., n_cells[d] - 1.));
+          return ij;
+        }
+
+        unsigned int
+        cell_of(const dealii::Point<2> &x) const
+        {
+          const auto ij = cell_coordinates(x);
+          return ij[1] * n_cells[0] + ij[0];
+        }
+
+        dealii::Point<2>            origin;
+        double                      size;
+        std::array<unsigned int, 2> n_cells;
+        std::vector<unsigned int>   cell_start;
+        std::vector<unsigned int>   sorted_points;
+      };
+
+
+      /**
+       * A finite background triangle, its vertices rotated to start at the
+       * lowest old point index: the same triangle then interpolates bitwise
+       * alike in every triangulation that holds it.
+       */
+      struct Triangle
+      {
+        explicit Triangle(const BackgroundTriangulation::Face_handle &face)
+        {
+          unsigned int first = 0;
+          for (unsigned int v = 1; v < 3; ++v)
+            if (face->vertex(v)->info() < face->vertex(first)->info())
+              first = v;
+          for (unsigned int v = 0; v < 3; ++v)
+            {
+              const auto vertex = face->vertex((first + v) % 3);
+              indices[v]        = vertex->info();
+              points[v]         = vertex->point();
+            }
+          radius_ratio =
+            surfin::transfer::radius_ratio(points[0], points[1], points[2]);
+        }
+
+        /// Whether the circumcircle lies in the disk of radius @p radius
+        /// around @p p (a point of the triangle): then an old point inside
+        /// the circle lies closer to p than @p radius.
+        bool
+        circumcircle_within(const CGALPoint &p, const double radius) const
+        {
+          const CGALPoint center =
+            CGAL::circumcenter(points[0], points[1], points[2]);
+          return std::sqrt(CGAL::squared_distance(center, p)) +
+                   std::sqrt(CGAL::squared_distance(center, points[0])) <
+                 radius;
+        }
+
+        /// Better shaped; of equal shape, the one with the lower indices, so
+        /// that the choice does not depend on the order of the candidates.
+        bool
+        is_better_than(const Triangle &other) const
+        {
+          return radius_ratio > other.radius_ratio ||
+                 (radius_ratio == other.radius_ratio &&
+                  indices < other.indices);
+        }
+
+        std::array<std::size_t, 3> indices;
+        std::array<CGALPoint, 3>   points;
+        double                     radius_ratio;
+      };
+
+
+      /// Serves new points from old ones: bitwise copies of coinciding
+      /// points, interpolation (2.56) in background triangles, copies of the
+      /// closest old point; counts how each point was served.
+      class PointServer
+      {
+      public:
+        PointServer(const TransferParameters &parameters,
+                    const QuadratureStates   &old_states,
+                    const double              coincidence_distance,
+                    QuadratureStates         &new_states)
+            : parameters(parameters)
+            , old_states(old_states)
+            , coincidence_distance(coincidence_distance)
+            , new_states(new_states)
+        {
+        }
+
+        /// Copy old point @p candidate to new point @p q if they coincide.
+        bool
+        copy_if_coincident(const unsigned int candidate, const std::size_t q)
+        {
+          if (candidate >= old_states.n_points() ||
+              old_states.positions[candidate].distance(
+                new_states.positions[q]) > coincidence_distance)
+            return false;
+          copy_point(old_states, candidate, new_states, q);
+          ++statistics.n_coincident;
+          return true;
+        }
+
+        /**
+         * Serve new point @p q from a Delaunay triangulation of old points
+         * that contains all old points closer to it than @p covered_radius
+         * (infinity: all old points). Returns false, serving nothing, where
+         * the answer might differ in the triangulation of all old points:
+         * the closest vertex or the circumcircle of the containing triangle
+         * reaches beyond the covered radius, or the point lies outside the
+         * hull of a partial triangulation. @p face is where the point
+         * location starts and what it found.
+         */
+        bool
+        serve(const BackgroundTriangulation        &background,
+              const double                          covered_radius,
+              BackgroundTriangulation::Face_handle &face,
+              const std::size_t                     q)
+        {
+          const bool      complete = std::isinf(covered_radius);
+          const CGALPoint p(new_states.positions[q][0],
+                            new_states.positions[q][1]);
+
+          // With fewer than three old points, or all on one line, there is no
+          // background triangle: then every point is served by its closest
+          // old point (CGAL's nearest-vertex search is linear in this case).
+          if (background.dimension() < 2)
+            {
+              if (!complete)
+                return false;
+              copy_closest(lowest_closest_index(background,
+                                                p,
+                                                background.nearest_vertex(p)),
+                           p,
+                           q);
+              return true;
+            }
+
+          BackgroundTriangulation::Locate_type location;
+          int                                  edge_index = 0;
+          face               = background.locate(p, location, edge_index, face);
+          const auto nearest = background.nearest_vertex(p, face);
+          if (std::sqrt(CGAL::squared_distance(nearest->point(), p)) >
+              covered_radius)
+            return false;
+
+          if (parameters.method == Method::background_triangle &&
+              !coincides(nearest->point(), p))
+            {
+              // The triangles that contain p: two if it lies on an edge,
+              // none outside the hull. On an edge both interpolate alike,
+              // so the better shaped one serves.
+              std::array<BackgroundTriangulation::Face_handle, 2> containing{
+                {face, face}};
+              if (location == BackgroundTriangulation::EDGE)
+                containing[1] = face->neighbor(edge_index);
+              std::optional<Triangle> best;
+              for (const auto &f : containing)
+                {
+                  if (background.is_infinite(f))
+                    {
+                      // Beyond a hull edge of a partial triangulation may
+                      // lie old points it does not hold.
+                      if (!complete)
+                        return false;
+                      continue;
+                    }
+                  const Triangle triangle(f);
+                  if (!complete && !triangle.circumcircle_within(
+                                     p, (1. - 1e-10) * covered_radius))
+                    return false;
+                  if (!best || triangle.is_better_than(*best))
+                    best = triangle;
+                }
+
+              if (best &&
+                  best->radius_ratio >= parameters.radius_ratio_threshold)
+                {
+                  interpolate_point(old_states,
+                                    best->indices,
+                                    barycentric_coordinates(best->points[0],
+                                                            best->points[1],
+                                                            best->points[2],
+                                                            p),
+                                    parameters.isochoric_treatment,
+                                    new_states,
+                                    q);
+                  ++statistics.n_interpolated;
+                  return true;
+                }
+            }
+
+          copy_closest(lowest_closest_index(background, p, nearest), p, q);
+          return true;
+        }
+
+        TransferStatistics statistics;
+
+      private:
+        /**
+         * Of the old points closest to @p p, of which @p nearest is one, the
+         * one with the lowest index, so that the choice among equally close
+         * points does not depend on the triangulation. Equally close points
+         * lie on a circle around p that holds no old point inside, so the
+         * Delaunay edges between them join them all.
+         */
+        static unsigned int
+        lowest_closest_index(
+          const BackgroundTriangulation               &background,
+          const CGALPoint                             &p,
+          const BackgroundTriangulation::Vertex_handle nearest)
+        {
+          if (background.dimension() < 1)
+            return nearest->info();
+          unsigned int lowest = nearest->info();
+          std::vector<BackgroundTriangulation::Vertex_handle> found{nearest};
+          for (std::size_t k = 0; k < found.size(); ++k)
+            {
+              auto       neighbour = background.incident_vertices(found[k]);
+              const auto first     = neighbour;
+              do
+                if (!background.is_infinite(neighbour) &&
+                    CGAL::compare_distance_to_point(
+                      p, neighbour->point(), nearest->point()) == CGAL::EQUAL &&
+                    std::find(found.begin(), found.end(), neighbour) ==
+                      found.end())
+                  {
+                    found.push_back(neighbour);
+                    lowest = std::min(lowest, neighbour->info());
+                  }
+              while (++neighbour != first);
+            }
+          return lowest;
+        }
+
+        bool
+        coincides(const CGALPoint &old_point, const CGALPoint &p) const
+        {
+          return std::sqrt(CGAL::squared_distance(old_point, p)) <=
+                 coincidence_distance;
+        }
+
+        /// Copy the closest old point @p closest to new point @p q (at @p p),
+        /// counted as coinciding if it does.
+        void
+        copy_closest(const unsigned int closest,
+                     const CGALPoint   &p,
+                     const std::size_t  q)
+        {
+          const auto &x = old_states.positions[closest];
+          copy_point(old_states, closest, new_states, q);
+          if (coincides(CGALPoint(x[0], x[1]), p))
+            ++statistics.n_coincident;
+          else
+            ++statistics.n_closest_point;
+        }
+
+        const TransferParameters &parameters;
+        const QuadratureStates   &old_states;
+        const double              coincidence_distance;
+        QuadratureStates         &new_states;
+      };
+
     } // namespace
 
 
@@ -469,9 +827,10 @@ namespace surfin
 
 
     TransferStatistics
-    transfer_states(const TransferParameters &parameters,
-                    const QuadratureStates   &old_states,
-                    QuadratureStates         &new_states)
+    transfer_states(const TransferParameters        &parameters,
+                    const QuadratureStates          &old_states,
+                    QuadratureStates                &new_states,
+                    const std::vector<unsigned int> &coinciding_candidates)
     {
       if (new_states.tensor_kinds != old_states.tensor_kinds ||
           new_states.scalar_kinds != old_states.scalar_kinds)
@@ -487,158 +846,71 @@ namespace surfin
         throw std::invalid_argument(
           "transfer_states: the old data do not match the old positions and "
           "kinds");
+      if (!coinciding_candidates.empty() &&
+          coinciding_candidates.size() != new_states.n_points())
+        throw std::invalid_argument(
+          "transfer_states: there must be one coinciding candidate per new "
+          "point, or none");
 
       new_states.allocate();
 
       const auto bounding_box =
         dealii::BoundingBox<2>(old_states.positions).get_boundary_points();
       const double diameter = bounding_box.first.distance(bounding_box.second);
-      const double coincidence_distance =
-        parameters.coincidence_tolerance * diameter;
-      const double squared_coincidence_distance =
-        coincidence_distance * coincidence_distance;
+      PointServer  server(parameters,
+                         old_states,
+                         parameters.coincidence_tolerance * diameter,
+                         new_states);
 
-      // Coinciding points first, by a hash grid with cells of the
-      // coincidence distance: after a remesh most new quadrature points sit
-      // on old ones, and CGAL's queries on such points fall back to exact
-      // arithmetic. Any old point within the distance lies in the 3x3 cells
-      // around the new point, so the closest of them is the closest old
-      // point overall.
-      const double cell_size = std::max(coincidence_distance, 1e-14 * diameter);
-      using CellKey          = std::pair<long long, long long>;
-      struct CellHash
-      {
-        std::size_t
-        operator()(const CellKey &key) const
-        {
-          return std::hash<long long>()(key.first * 73856093LL) ^
-                 std::hash<long long>()(key.second * 19349663LL);
-        }
-      };
-      auto cell_of = [&](const dealii::Point<2> &x) {
-        return CellKey(static_cast<long long>(std::floor(x[0] / cell_size)),
-                       static_cast<long long>(std::floor(x[1] / cell_size)));
-      };
-      std::unordered_map<CellKey, std::vector<unsigned int>, CellHash> grid;
-      grid.reserve(old_states.n_points());
-      for (std::size_t i = 0; i < old_states.n_points(); ++i)
-        grid[cell_of(old_states.positions[i])].push_back(i);
-      auto coinciding_point = [&](const dealii::Point<2> &x) {
-        const CellKey center  = cell_of(x);
-        unsigned int  closest = dealii::numbers::invalid_unsigned_int;
-        double        best    = squared_coincidence_distance;
-        for (long long dx = -1; dx <= 1; ++dx)
-          for (long long dy = -1; dy <= 1; ++dy)
-            {
-              const auto it =
-                grid.find(CellKey(center.first + dx, center.second + dy));
-              if (it == grid.end())
-                continue;
-              for (const unsigned int i : it->second)
-                {
-                  const double d2 = old_states.positions[i].distance_square(x);
-                  if (d2 <= best &&
-                      (closest == dealii::numbers::invalid_unsigned_int ||
-                       d2 < best || i < closest))
-                    {
-                      best    = d2;
-                      closest = i;
-                    }
-                }
-            }
-        return closest;
-      };
-
-      // The background triangulation serves the nearest-neighbour search of
-      // both methods, and the point location of BTM; it is built only when
-      // a new point does not coincide with an old one. The range insert sorts
-      // the points spatially, which makes the construction fast.
-      std::unique_ptr<BackgroundTriangulation> background;
-      auto                                     build_background = [&]() {
-        std::vector<std::pair<CGALPoint, unsigned int>> indexed_points;
-        indexed_points.reserve(old_states.n_points());
-        for (std::size_t i = 0; i < old_states.n_points(); ++i)
-          indexed_points.emplace_back(CGALPoint(old_states.positions[i][0],
-                                                old_states.positions[i][1]),
-                                      static_cast<unsigned int>(i));
-        background =
-          std::make_unique<BackgroundTriangulation>(indexed_points.begin(),
-                                                    indexed_points.end());
-      };
-
-      TransferStatistics statistics;
-      // New points come element by element, so the face found for one point
-      // is a good start for the walk to the next one.
-      BackgroundTriangulation::Face_handle face;
+      // The candidates first: after a remesh most new quadrature points are
+      // those of kept cells, and CGAL's queries on points that coincide with
+      // triangulation vertices fall back to exact arithmetic.
+      std::vector<std::size_t> pending;
       for (std::size_t q = 0; q < new_states.n_points(); ++q)
+        if (coinciding_candidates.empty() ||
+            !server.copy_if_coincident(coinciding_candidates[q], q))
+          pending.push_back(q);
+
+      // A few points, e.g. those of the cells a remesh changed, are served
+      // from Delaunay triangulations of the old points around them, whose
+      // answers are checked to be those of the triangulation of all old
+      // points; doubling the neighbourhood until they are.
+      if (8 * pending.size() < old_states.n_points())
         {
-          const unsigned int coinciding =
-            coinciding_point(new_states.positions[q]);
-          if (coinciding != dealii::numbers::invalid_unsigned_int)
+          const PointGrid grid(old_states.positions, bounding_box);
+          for (unsigned int rings = 3;
+               !pending.empty() && rings * grid.cell_size() < diameter;
+               rings *= 2)
             {
-              copy_point(old_states, coinciding, new_states, q);
-              ++statistics.n_coincident;
-              continue;
+              const BackgroundTriangulation local_background = make_background(
+                old_states.positions,
+                grid.points_near(new_states.positions, pending, rings));
+              const double covered_radius = rings * grid.cell_size();
+              BackgroundTriangulation::Face_handle face;
+              std::vector<std::size_t>             still_pending;
+              for (const std::size_t q : pending)
+                if (!server.serve(local_background, covered_radius, face, q))
+                  still_pending.push_back(q);
+              pending = std::move(still_pending);
             }
-
-          if (!background)
-            build_background();
-          // With fewer than three old points, or all on one line, there is
-          // no background triangle: then every point is served by its closest
-          // old point (CGAL's nearest-vertex search is linear in this case).
-          const bool has_triangles = background->dimension() == 2;
-          const bool interpolate =
-            parameters.method == Method::background_triangle && has_triangles;
-
-          const CGALPoint                        p(new_states.positions[q][0],
-                            new_states.positions[q][1]);
-          BackgroundTriangulation::Locate_type   location;
-          int                                    edge_index = 0;
-          BackgroundTriangulation::Vertex_handle nearest;
-          if (has_triangles)
-            {
-              face    = background->locate(p, location, edge_index, face);
-              nearest = background->nearest_vertex(p, face);
-            }
-          else
-            nearest = background->nearest_vertex(p);
-
-          if (interpolate)
-            {
-              // A point on a hull edge may be reported in the infinite face
-              // beside it; the finite one contains it as well.
-              BackgroundTriangulation::Face_handle triangle = face;
-              if (location == BackgroundTriangulation::EDGE &&
-                  background->is_infinite(triangle))
-                triangle = triangle->neighbor(edge_index);
-
-              if (!background->is_infinite(triangle))
-                {
-                  const CGALPoint &p0 = triangle->vertex(0)->point();
-                  const CGALPoint &p1 = triangle->vertex(1)->point();
-                  const CGALPoint &p2 = triangle->vertex(2)->point();
-                  if (radius_ratio(p0, p1, p2) >=
-                      parameters.radius_ratio_threshold)
-                    {
-                      interpolate_point(old_states,
-                                        {{triangle->vertex(0)->info(),
-                                          triangle->vertex(1)->info(),
-                                          triangle->vertex(2)->info()}},
-                                        barycentric_coordinates(p0, p1, p2, p),
-                                        parameters.isochoric_treatment,
-                                        new_states,
-                                        q);
-                      ++statistics.n_interpolated;
-                      continue;
-                    }
-                }
-            }
-
-          copy_point(old_states, nearest->info(), new_states, q);
-          ++statistics.n_closest_point;
         }
 
-      return statistics;
+      if (!pending.empty())
+        {
+          std::vector<unsigned int> all(old_states.n_points());
+          std::iota(all.begin(), all.end(), 0u);
+          const BackgroundTriangulation background =
+            make_background(old_states.positions, all);
+          BackgroundTriangulation::Face_handle face;
+          server.statistics.n_from_complete_triangulation = pending.size();
+          for (const std::size_t q : pending)
+            server.serve(background,
+                         std::numeric_limits<double>::infinity(),
+                         face,
+                         q);
+        }
+
+      return server.statistics;
     }
   } // namespace transfer
 } // namespace surfin

@@ -65,10 +65,7 @@ transfer(const TransferParameters            &parameters,
          const std::vector<dealii::Point<2>> &positions,
          const std::string                   &name)
 {
-  QuadratureStates new_states;
-  new_states.tensor_kinds = old.tensor_kinds;
-  new_states.scalar_kinds = old.scalar_kinds;
-  new_states.positions    = positions;
+  QuadratureStates new_states = transfer_tests::states_at(old, positions);
   const TransferStatistics statistics =
     transfer_states(parameters, old, new_states);
   std::cout << name << ": coincident " << statistics.n_coincident

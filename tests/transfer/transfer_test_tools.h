@@ -4,6 +4,8 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <surfin/transfer/state_transfer.h>
+
 #include <cmath>
 #include <vector>
 
@@ -44,6 +46,19 @@ namespace transfer_tests
       for (unsigned int i = 0; i < m; ++i)
         points.emplace_back(margin + (i + 0.5) * h, margin + (j + 0.5) * h);
     return points;
+  }
+
+  /// States of the kinds of @p old at @p positions, without data: what
+  /// transfer_states() fills.
+  inline surfin::transfer::QuadratureStates
+  states_at(const surfin::transfer::QuadratureStates &old,
+            const std::vector<dealii::Point<2>>      &positions)
+  {
+    surfin::transfer::QuadratureStates states;
+    states.tensor_kinds = old.tensor_kinds;
+    states.scalar_kinds = old.scalar_kinds;
+    states.positions    = positions;
+    return states;
   }
 
   /// The rotation by @p theta about the z axis.

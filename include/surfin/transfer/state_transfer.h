@@ -119,6 +119,9 @@ namespace surfin
       std::size_t n_coincident    = 0;
       std::size_t n_interpolated  = 0;
       std::size_t n_closest_point = 0;
+      /// Of all these, the points served from the Delaunay triangulation of
+      /// all old points, not from a candidate or a local one.
+      std::size_t n_from_complete_triangulation = 0;
     };
 
     /**
@@ -126,9 +129,23 @@ namespace surfin
      * @p new_states (which must have the same kinds; its data is allocated
      * and overwritten). CPM copies from the closest old point. BTM copies
      * bitwise where an old point coincides, interpolates linearly (2.56) in
-     * the containing background triangle, and copies from the closest old
-     * point outside the hull of the old points or where the background
-     * triangle fails (2.58). Point location and nearest neighbours use CGAL.
+     * the containing triangle of the Delaunay triangulation of the old points,
+     * and copies from the closest old point outside the hull of the old
+     * points or where that triangle fails (2.58). Point location and nearest
+     * neighbours use CGAL.
+     *
+     * @p coinciding_candidates, if not empty, names for each new point an old
+     * point that may coincide with it (after a remesh: the same quadrature
+     * point of a cell the remesh kept), or an index beyond the old points.
+     * A candidate within the coincidence distance is copied without a search.
+     * When only a few new points remain, they are served from triangulations
+     * of the old points around them, each answer checked to be that of the
+     * triangulation of all old points (the containing triangle's circumcircle
+     * and the closest point lie within the neighbourhood), the neighbourhood
+     * doubled where it is not, and the complete triangulation built only for
+     * the points where that does not settle it (outside the hull, slivers).
+     * Where four old points lie on one circle, the Delaunay triangulation is
+     * not unique, and the two ways may choose different triangles.
      *
      * If the old points span no triangle (fewer than three, or all on one
      * line), BTM copies from the closest old point as well; the closest-point
@@ -136,14 +153,16 @@ namespace surfin
      * identical positions only one serves.
      *
      * Throws std::invalid_argument if the kinds differ, if there are no old
-     * points, or if the old data do not match the old positions and kinds;
-     * std::domain_error (from the interpolation) if ISO1 or ISO2 meets
-     * det F <= 0 or J <= 0.
+     * points, if the old data do not match the old positions and kinds, or if
+     * there are candidates but not one per new point; std::domain_error (from
+     * the interpolation) if ISO1 or ISO2 meets det F <= 0 or J <= 0.
      */
     TransferStatistics
-    transfer_states(const TransferParameters &parameters,
-                    const QuadratureStates   &old_states,
-                    QuadratureStates         &new_states);
+    transfer_states(
+      const TransferParameters        &parameters,
+      const QuadratureStates          &old_states,
+      QuadratureStates                &new_states,
+      const std::vector<unsigned int> &coinciding_candidates = {});
 
     /**
      * Interpolate three deformation gradients with weights (summing to 1)
