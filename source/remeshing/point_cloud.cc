@@ -7,8 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
-#include <unordered_map>
+#include <utility>
 
 namespace surfin
 {
@@ -16,12 +17,66 @@ namespace surfin
   {
     namespace
     {
-      // Key of the directed edge a -> b in the edge map of extract_boundary().
-      std::uint64_t
-      edge_key(const unsigned int a, const unsigned int b)
+      /// The directed edges a -> b of counter-clockwise cells with the third
+      /// vertex of their cell, grouped by a (a counting sort, so no hashing):
+      /// a point has only a few.
+      class DirectedEdges
       {
-        return (static_cast<std::uint64_t>(a) << 32) | b;
-      }
+      public:
+        /// Throws if an edge belongs to two cells in the same direction, for
+        /// the first such edge in the order of the cells.
+        explicit DirectedEdges(
+          const std::vector<std::array<unsigned int, 3>> &cells)
+        {
+          unsigned int n_points = 0;
+          for (const auto &cell : cells)
+            n_points =
+              std::max(n_points,
+                       *std::max_element(cell.begin(), cell.end()) + 1);
+          start.assign(n_points + 1, 0);
+          for (const auto &cell : cells)
+            for (const unsigned int a : cell)
+              ++start[a + 1];
+          std::partial_sum(start.begin(), start.end(), start.begin());
+
+          std::vector<unsigned int> end(start.begin(), start.end() - 1);
+          entries.resize(3 * cells.size());
+          for (const auto &cell : cells)
+            for (unsigned int k = 0; k < 3; ++k)
+              {
+                const unsigned int a = cell[k], b = cell[(k + 1) % 3];
+                AssertThrow(
+                  std::none_of(entries.begin() + start[a],
+                               entries.begin() + end[a],
+                               [b](const auto &entry) {
+                                 return entry.first == b;
+                               }),
+                  dealii::ExcMessage(
+                    "The edge " + std::to_string(a) + " -> " +
+                    std::to_string(b) +
+                    " belongs to two cells with the same orientation: the "
+                    "cells must be counter-clockwise and must not overlap."));
+                entries[end[a]++] = {b, cell[(k + 2) % 3]};
+              }
+        }
+
+        /// The third vertex of the cell of the edge a -> b, or
+        /// numbers::invalid_unsigned_int if no cell has that edge.
+        unsigned int
+        third_vertex(const unsigned int a, const unsigned int b) const
+        {
+          if (a + 1 >= start.size())
+            return dealii::numbers::invalid_unsigned_int;
+          for (unsigned int i = start[a]; i < start[a + 1]; ++i)
+            if (entries[i].first == b)
+              return entries[i].second;
+          return dealii::numbers::invalid_unsigned_int;
+        }
+
+      private:
+        std::vector<unsigned int>                          start;
+        std::vector<std::pair<unsigned int, unsigned int>> entries;
+      };
 
 
       // Twice the signed area of the triangle (a, b, c), positive if it is
@@ -123,24 +178,11 @@ namespace surfin
       // For every directed edge a -> b of a (counter-clockwise) cell the
       // third vertex of that cell. An edge used twice in the same direction
       // means inconsistently oriented or overlapping cells.
-      std::unordered_map<std::uint64_t, unsigned int> third_vertex;
-      third_vertex.reserve(3 * mesh.cells.size());
-      for (const auto &cell : mesh.cells)
-        for (unsigned int k = 0; k < 3; ++k)
-          {
-            const bool inserted =
-              third_vertex
-                .emplace(edge_key(cell[k], cell[(k + 1) % 3]),
-                         cell[(k + 2) % 3])
-                .second;
-            AssertThrow(inserted,
-                        dealii::ExcMessage(
-                          "The edge " + std::to_string(cell[k]) + " -> " +
-                          std::to_string(cell[(k + 1) % 3]) +
-                          " belongs to two cells with the same orientation: "
-                          "the cells must be counter-clockwise and must not "
-                          "overlap."));
-          }
+      const DirectedEdges directed_edges(mesh.cells);
+      const auto has_edge = [&](const unsigned int a, const unsigned int b) {
+        return directed_edges.third_vertex(a, b) !=
+               dealii::numbers::invalid_unsigned_int;
+      };
 
       // A directed edge whose reverse belongs to no cell is used exactly
       // once; the cell lies to its left. Sorting makes the result
@@ -148,7 +190,7 @@ namespace surfin
       std::vector<std::array<unsigned int, 2>> edges;
       for (const auto &cell : mesh.cells)
         for (unsigned int k = 0; k < 3; ++k)
-          if (third_vertex.count(edge_key(cell[(k + 1) % 3], cell[k])) == 0)
+          if (!has_edge(cell[(k + 1) % 3], cell[k]))
             edges.push_back({{cell[k], cell[(k + 1) % 3]}});
       std::sort(edges.begin(), edges.end());
 
@@ -162,18 +204,18 @@ namespace surfin
       // separate loops.
       const auto successor = [&](const std::array<unsigned int, 2> &edge) {
         const unsigned int v = edge[1];
-        unsigned int       w = third_vertex.at(edge_key(edge[0], v));
+        unsigned int       w = directed_edges.third_vertex(edge[0], v);
         for (std::size_t n_steps = 0;; ++n_steps)
           {
-            const auto next = third_vertex.find(edge_key(w, v));
-            if (next == third_vertex.end())
+            const unsigned int next = directed_edges.third_vertex(w, v);
+            if (next == dealii::numbers::invalid_unsigned_int)
               break;
             AssertThrow(n_steps < mesh.cells.size(),
                         dealii::ExcMessage("The cells around vertex " +
                                            std::to_string(v) +
                                            " form a closed fan although one "
                                            "of its edges is a boundary edge."));
-            w = next->second;
+            w = next;
           }
         return std::array<unsigned int, 2>{{v, w}};
       };

@@ -10,6 +10,7 @@
 #include <surfin/base/input_error.h>
 #include <surfin/solid/inexact_newton.h>
 #include <surfin/solid/pfem_solid.h>
+#include <surfin/solid/point_sparsity.h>
 
 #include <chrono>
 #include <cmath>
@@ -304,9 +305,19 @@ namespace surfin
       }
 
       make_constraints(state->time);
-      DynamicSparsityPattern dsp(dof_handler.n_dofs());
-      DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
-      sparsity_pattern.copy_from(dsp);
+      if (vertex_dofs_only)
+        make_point_sparsity_pattern(state->mesh.cells,
+                                    point_dofs,
+                                    n_components,
+                                    dof_handler.n_dofs(),
+                                    constraints,
+                                    sparsity_pattern);
+      else
+        {
+          DynamicSparsityPattern dsp(dof_handler.n_dofs());
+          DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+          sparsity_pattern.copy_from(dsp);
+        }
       system_matrix.reinit(sparsity_pattern);
       system_rhs.reinit(dof_handler.n_dofs());
       cell_geometry_valid = false;
@@ -960,12 +971,12 @@ namespace surfin
 
             kept_cell_origin.assign(mesh.cells.size(),
                                     dealii::numbers::invalid_unsigned_int);
+            // Both lists are sorted: one merging pass.
+            auto old = old_cells.begin();
             for (unsigned int c = 0; c < mesh.cells.size(); ++c)
               {
-                const auto old =
-                  std::lower_bound(old_cells.begin(),
-                                   old_cells.end(),
-                                   std::make_pair(mesh.cells[c], 0u));
+                while (old != old_cells.end() && old->first < mesh.cells[c])
+                  ++old;
                 if (old != old_cells.end() && old->first == mesh.cells[c])
                   kept_cell_origin[c] = old->second;
                 else

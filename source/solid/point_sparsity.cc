@@ -1,0 +1,70 @@
+#include <surfin/solid/point_sparsity.h>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+namespace surfin
+{
+  namespace solid
+  {
+    void
+    make_point_sparsity_pattern(
+      const std::vector<std::array<unsigned int, 3>> &cells,
+      const std::vector<std::array<dealii::types::global_dof_index, 3>>
+                                              &point_dofs,
+      const unsigned int                       n_components,
+      const dealii::types::global_dof_index    n_dofs,
+      const dealii::AffineConstraints<double> &constraints,
+      dealii::SparsityPattern                 &pattern)
+    {
+      using dealii::types::global_dof_index;
+      for (const auto &line : constraints.get_lines())
+        if (!line.entries.empty())
+          throw std::invalid_argument(
+            "make_point_sparsity_pattern: a constraint couples unknowns");
+
+      // The points each point shares a cell with, itself included, in
+      // compressed rows (a counting sort by point).
+      const std::size_t         n_points = point_dofs.size();
+      std::vector<unsigned int> row_start(n_points + 1, 0);
+      for (const auto &cell : cells)
+        for (const unsigned int p : cell)
+          row_start[p + 1] += 3;
+      std::partial_sum(row_start.begin(), row_start.end(), row_start.begin());
+      std::vector<unsigned int> neighbours(row_start.back());
+      std::vector<unsigned int> end(row_start.begin(), row_start.end() - 1);
+      for (const auto &cell : cells)
+        for (const unsigned int p : cell)
+          for (const unsigned int q : cell)
+            neighbours[end[p]++] = q;
+
+      std::vector<std::vector<global_dof_index>> rows(n_dofs);
+      for (std::size_t p = 0; p < n_points; ++p)
+        {
+          if (row_start[p] == row_start[p + 1])
+            continue;
+          const auto first = neighbours.begin() + row_start[p];
+          auto       last  = neighbours.begin() + row_start[p + 1];
+          std::sort(first, last);
+          last = std::unique(first, last);
+
+          std::vector<global_dof_index> columns;
+          for (auto q = first; q != last; ++q)
+            for (unsigned int c = 0; c < n_components; ++c)
+              if (!constraints.is_constrained(point_dofs[*q][c]))
+                columns.push_back(point_dofs[*q][c]);
+          for (unsigned int c = 0; c < n_components; ++c)
+            {
+              const global_dof_index row = point_dofs[p][c];
+              if (constraints.is_constrained(row))
+                rows[row] = {row};
+              else
+                rows[row] = columns;
+            }
+        }
+      // Sorts each row, the diagonal first.
+      pattern.copy_from(n_dofs, n_dofs, rows.begin(), rows.end());
+    }
+  } // namespace solid
+} // namespace surfin
