@@ -1,7 +1,3 @@
-#include <deal.II/dofs/dof_accessor.h>
-#include <deal.II/grid/tria_accessor.h>
-#include <deal.II/grid/tria_iterator.h>
-
 #include <surfin/solid/cell_geometry.h>
 
 #include <cmath>
@@ -11,17 +7,18 @@ namespace surfin
   namespace solid
   {
     void
-    CellGeometryTable::reinit(const dealii::DoFHandler<2> &dof_handler,
-                              const dealii::Quadrature<2> &quadrature)
+    CellGeometryTable::reinit(
+      const dealii::FiniteElement<2>                 &fe,
+      const dealii::Quadrature<2>                    &quadrature,
+      const std::vector<dealii::Point<2>>            &vertices,
+      const std::vector<std::array<unsigned int, 3>> &cells)
     {
       using namespace dealii;
-      fe     = &dof_handler.get_fe();
-      n_dofs = fe->n_dofs_per_cell();
-      n_q    = quadrature.size();
-      const unsigned int n_cells =
-        dof_handler.get_triangulation().n_active_cells();
-      gradients.resize(std::size_t(n_cells) * n_q * n_dofs);
-      jxw.resize(std::size_t(n_cells) * n_q);
+      this->fe = &fe;
+      n_dofs   = fe.n_dofs_per_cell();
+      n_q      = quadrature.size();
+      gradients.resize(cells.size() * n_q * n_dofs);
+      jxw.resize(cells.size() * n_q);
       // Lagrange shape values and reference gradients do not depend on the
       // cell.
       values.resize(std::size_t(n_q) * n_dofs);
@@ -29,22 +26,22 @@ namespace surfin
       for (unsigned int q = 0; q < n_q; ++q)
         for (unsigned int i = 0; i < n_dofs; ++i)
           {
-            values[q * n_dofs + i] = fe->shape_value(i, quadrature.point(q));
+            values[q * n_dofs + i] = fe.shape_value(i, quadrature.point(q));
             reference_gradients[q * n_dofs + i] =
-              fe->shape_grad(i, quadrature.point(q));
+              fe.shape_grad(i, quadrature.point(q));
           }
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (std::size_t cell_index = 0; cell_index < cells.size(); ++cell_index)
         {
           // The affine map x = v0 + (v1 - v0) xi + (v2 - v0) eta of the
           // straight-sided triangle: grad N = J^-T grad_ref N.
-          const Point<2>     v0    = cell->vertex(0);
-          const Tensor<1, 2> e1    = cell->vertex(1) - v0;
-          const Tensor<1, 2> e2    = cell->vertex(2) - v0;
-          const double       det_J = e1[0] * e2[1] - e2[0] * e1[1];
+          const auto        &corners = cells[cell_index];
+          const Point<2>    &v0      = vertices[corners[0]];
+          const Tensor<1, 2> e1      = vertices[corners[1]] - v0;
+          const Tensor<1, 2> e2      = vertices[corners[2]] - v0;
+          const double       det_J   = e1[0] * e2[1] - e2[0] * e1[1];
           // J^-T = [[e2_y, -e1_y], [-e2_x, e1_x]] / det J.
           const double a = e2[1] / det_J, b = -e1[1] / det_J,
                        c = -e2[0] / det_J, d = e1[0] / det_J;
-          const std::size_t cell_index = cell->active_cell_index();
           for (unsigned int q = 0; q < n_q; ++q)
             {
               jxw[cell_index * n_q + q] =

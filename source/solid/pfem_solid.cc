@@ -187,19 +187,28 @@ namespace surfin
       state->next_output_time = parameters.output_interval;
 
       setup_system();
-      state->solution.reinit(dof_handler.n_dofs());
+      state->solution.reinit(n_dofs);
       if (parameters.element == ElementType::p1p1)
         for (unsigned int p = 0; p < cloud.size(); ++p)
           state->solution[point_dofs[p][2]] = cloud.phi[p];
       state->old_solution = state->solution;
-      state->velocity.reinit(dof_handler.n_dofs());
+      state->velocity.reinit(n_dofs);
+    }
+
+
+    bool
+    PFEMSolid::vertex_dofs_only() const
+    {
+      return fe->n_dofs_per_line() == 0;
     }
 
 
     void
-    PFEMSolid::setup_system()
+    PFEMSolid::build_dof_handler()
     {
       using namespace dealii;
+      if (dof_handler_current)
+        return;
       const auto &cloud = state->cloud;
       dof_handler.clear();
       triangulation.clear();
@@ -209,42 +218,82 @@ namespace surfin
                                      triangulation);
       dof_handler.reinit(triangulation);
       dof_handler.distribute_dofs(*fe);
+      if (vertex_dofs_only())
+        {
+          std::vector<global_dof_index> new_number(n_dofs);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            for (unsigned int v = 0; v < 3; ++v)
+              for (unsigned int c = 0; c < fe->n_components(); ++c)
+                new_number[cell->vertex_dof_index(v, c)] =
+                  point_dofs[cell->vertex_index(v)][c];
+          dof_handler.renumber_dofs(new_number);
+        }
+      dof_handler_current = true;
+    }
 
-      const unsigned int n_components     = fe->n_components();
-      const bool         vertex_dofs_only = fe->n_dofs_per_line() == 0;
-      if (vertex_dofs_only)
+
+    void
+    PFEMSolid::setup_system()
+    {
+      using namespace dealii;
+      const auto        &cloud               = state->cloud;
+      const auto        &cells               = state->mesh.cells;
+      const unsigned int n_components        = fe->n_components();
+      const unsigned int dofs_per_cell       = fe->n_dofs_per_cell();
+      const auto         previous_point_dofs = std::move(point_dofs);
+      point_dofs.assign(cloud.size(),
+                        {{invalid_dof, invalid_dof, invalid_dof}});
+      cell_dof_indices.resize(cells.size() * dofs_per_cell);
+      dof_handler_current = false;
+      if (vertex_dofs_only())
         {
           // Number the unknowns by point (point, then component), so that a
           // new mesh of the same points keeps the numbering and the LU
           // factors of an earlier tangent still precondition the new one.
-          // Points in no cell have no unknowns and no rank.
+          // Points in no cell have no unknowns. No deal.II mesh is needed for
+          // that; build_dof_handler() makes one for the output.
           std::vector<bool> in_mesh(cloud.size(), false);
-          for (const auto &cell : state->mesh.cells)
+          for (const auto &cell : cells)
             for (const unsigned int p : cell)
               in_mesh[p] = true;
-          std::vector<unsigned int> point_rank(cloud.size(),
-                                               numbers::invalid_unsigned_int);
-          unsigned int              n_ranked = 0;
+          n_dofs = 0;
           for (unsigned int p = 0; p < cloud.size(); ++p)
             if (in_mesh[p])
-              point_rank[p] = n_ranked++;
-          std::vector<global_dof_index> new_number(dof_handler.n_dofs());
-          for (const auto &cell : dof_handler.active_cell_iterators())
-            for (unsigned int v = 0; v < 3; ++v)
               for (unsigned int c = 0; c < n_components; ++c)
-                new_number[cell->vertex_dof_index(v, c)] =
-                  point_rank[cell->vertex_index(v)] * n_components + c;
-          dof_handler.renumber_dofs(new_number);
+                point_dofs[p][c] = n_dofs++;
+          // Local dof i of a linear element is component c of vertex v.
+          for (std::size_t k = 0; k < cells.size(); ++k)
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              {
+                const auto [c, v] = fe->system_to_component_index(i);
+                cell_dof_indices[k * dofs_per_cell + i] =
+                  point_dofs[cells[k][v]][c];
+              }
         }
-
-      const auto previous_point_dofs = std::move(point_dofs);
-      point_dofs.assign(cloud.size(),
-                        {{invalid_dof, invalid_dof, invalid_dof}});
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        for (unsigned int v = 0; v < 3; ++v)
-          for (unsigned int c = 0; c < n_components; ++c)
-            point_dofs[cell->vertex_index(v)][c] = cell->vertex_dof_index(v, c);
-      if (!vertex_dofs_only || point_dofs != previous_point_dofs)
+      else
+        {
+          build_dof_handler();
+          n_dofs = dof_handler.n_dofs();
+          std::vector<global_dof_index> dofs(dofs_per_cell);
+          for (const auto &cell : dof_handler.active_cell_iterators())
+            {
+              // The cell geometry reads the corners from the mesh.
+              for (unsigned int v = 0; v < 3; ++v)
+                AssertThrow(cell->vertex_index(v) ==
+                              cells[cell->active_cell_index()][v],
+                            ExcInternalError());
+              for (unsigned int v = 0; v < 3; ++v)
+                for (unsigned int c = 0; c < n_components; ++c)
+                  point_dofs[cell->vertex_index(v)][c] =
+                    cell->vertex_dof_index(v, c);
+              cell->get_dof_indices(dofs);
+              std::copy(dofs.begin(),
+                        dofs.end(),
+                        cell_dof_indices.begin() +
+                          cell->active_cell_index() * dofs_per_cell);
+            }
+        }
+      if (!vertex_dofs_only() || point_dofs != previous_point_dofs)
         tangent_lu_valid = false;
 
       monitor_point = numbers::invalid_unsigned_int;
@@ -292,34 +341,27 @@ namespace surfin
               }
         }
 
-      dof_is_displacement.assign(dof_handler.n_dofs(), true);
-      {
-        std::vector<global_dof_index> dofs(fe->n_dofs_per_cell());
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          {
-            cell->get_dof_indices(dofs);
-            for (unsigned int i = 0; i < dofs.size(); ++i)
-              dof_is_displacement[dofs[i]] =
-                fe->system_to_component_index(i).first < 2;
-          }
-      }
+      dof_is_displacement.assign(n_dofs, true);
+      for (std::size_t k = 0; k < cell_dof_indices.size(); ++k)
+        dof_is_displacement[cell_dof_indices[k]] =
+          fe->system_to_component_index(k % dofs_per_cell).first < 2;
 
       make_constraints(state->time);
-      if (vertex_dofs_only)
-        make_point_sparsity_pattern(state->mesh.cells,
+      if (vertex_dofs_only())
+        make_point_sparsity_pattern(cells,
                                     point_dofs,
                                     n_components,
-                                    dof_handler.n_dofs(),
+                                    n_dofs,
                                     constraints,
                                     sparsity_pattern);
       else
         {
-          DynamicSparsityPattern dsp(dof_handler.n_dofs());
+          DynamicSparsityPattern dsp(n_dofs);
           DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
           sparsity_pattern.copy_from(dsp);
         }
       system_matrix.reinit(sparsity_pattern);
-      system_rhs.reinit(dof_handler.n_dofs());
+      system_rhs.reinit(n_dofs);
       cell_geometry_valid = false;
     }
 
@@ -327,6 +369,9 @@ namespace surfin
     void
     PFEMSolid::move_vertices()
     {
+      cell_geometry_valid = false;
+      if (!dof_handler_current)
+        return;
       const auto &X = state->cloud.X;
       for (const auto &cell : triangulation.active_cell_iterators())
         for (const unsigned int v : cell->vertex_indices())
@@ -334,7 +379,6 @@ namespace surfin
             const auto &x   = X[cell->vertex_index(v)];
             cell->vertex(v) = dealii::Point<2>(x[0], x[1]);
           }
-      cell_geometry_valid = false;
     }
 
 
@@ -364,9 +408,7 @@ namespace surfin
                 // While a new mesh is set up the solution vector may not
                 // belong to it yet; only the structure counts then.
                 const double current =
-                  state->solution.size() == dof_handler.n_dofs()
-                    ? state->solution[dof]
-                    : 0.0;
+                  state->solution.size() == n_dofs ? state->solution[dof] : 0.0;
                 const double missing =
                   condition.final_value[c] * load_factor(time) - cloud.u[p][c] -
                   current;
@@ -394,7 +436,10 @@ namespace surfin
       // step's first assembly (or the output of the initial state).
       if (!cell_geometry_valid)
         {
-          cell_geometry.reinit(dof_handler, quadrature);
+          cell_geometry.reinit(*fe,
+                               quadrature,
+                               state->cloud.X,
+                               state->mesh.cells);
           cell_geometry_valid = true;
         }
       return cell_geometry.cell(active_cell_index);
@@ -412,16 +457,18 @@ namespace surfin
       local.d.reinit(n);
       local.d_old.reinit(n);
       local.velocity.reinit(n);
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (unsigned int k = 0; k < state->mesh.cells.size(); ++k)
         {
-          cell->get_dof_indices(local.dofs);
+          std::copy_n(cell_dof_indices.begin() + std::size_t(k) * n,
+                      n,
+                      local.dofs.begin());
           for (unsigned int i = 0; i < n; ++i)
             {
               local.d[i]        = state->solution[local.dofs[i]];
               local.d_old[i]    = state->old_solution[local.dofs[i]];
               local.velocity[i] = state->velocity[local.dofs[i]];
             }
-          local.cell_index = cell->active_cell_index();
+          local.cell_index = k;
           local.history =
             state->history.cbegin() + local.cell_index * quadrature.size();
           action(cell_geometry_of(local.cell_index), local);
@@ -439,7 +486,7 @@ namespace surfin
       if (with_matrix)
         system_matrix = 0;
       system_rhs = 0;
-      internal_forces.reinit(dof_handler.n_dofs());
+      internal_forces.reinit(n_dofs);
 
       const unsigned int n = fe->n_dofs_per_cell();
       FullMatrix<double> cell_matrix(n, n);
@@ -534,7 +581,7 @@ namespace surfin
     {
       std::array<double, 2> reference = {{0.0, 0.0}}, previous = reference,
                             before_previous = reference;
-      dealii::Vector<double> delta(dof_handler.n_dofs());
+      dealii::Vector<double> delta(n_dofs);
       const auto             threshold = [&](const unsigned int block) {
         return std::max(parameters.relative_tolerance * reference[block],
                         parameters.absolute_tolerance);
@@ -771,22 +818,21 @@ namespace surfin
           const Point<2> &xi = quadrature.point(q);
           barycentric[q]     = {{1.0 - xi[0] - xi[1], xi[0], xi[1]}};
         }
-      const unsigned int            n = fe->n_dofs_per_cell();
-      std::vector<global_dof_index> dofs(n);
-      std::vector<Point<2>> points(triangulation.n_active_cells() * n_q);
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      const unsigned int    n     = fe->n_dofs_per_cell();
+      const auto           &cells = state->mesh.cells;
+      const auto           &X     = state->cloud.X;
+      std::vector<Point<2>> points(cells.size() * n_q);
+      for (std::size_t k = 0; k < cells.size(); ++k)
         {
           std::optional<CellGeometry> geometry;
           if (displacement)
-            {
-              cell->get_dof_indices(dofs);
-              geometry = cell_geometry_of(cell->active_cell_index());
-            }
+            geometry = cell_geometry_of(k);
+          const global_dof_index *dofs = cell_dof_indices.data() + k * n;
           for (unsigned int q = 0; q < n_q; ++q)
             {
               Point<2> x;
               for (unsigned int v = 0; v < 3; ++v)
-                x += barycentric[q][v] * cell->vertex(v);
+                x += barycentric[q][v] * X[cells[k][v]];
               if (displacement)
                 for (unsigned int i = 0; i < n; ++i)
                   {
@@ -796,7 +842,7 @@ namespace surfin
                       x[c] +=
                         (*displacement)[dofs[i]] * geometry->shape_value(i, q);
                   }
-              points[cell->active_cell_index() * n_q + q] = x;
+              points[k * n_q + q] = x;
             }
         }
       return points;
@@ -836,7 +882,7 @@ namespace surfin
     PFEMSolid::accept_step(const double dt)
     {
       auto                  &s = *state;
-      dealii::Vector<double> velocity(dof_handler.n_dofs());
+      dealii::Vector<double> velocity(n_dofs);
       for (unsigned int i = 0; i < velocity.size(); ++i)
         if (dof_is_displacement[i])
           velocity[i] = (s.solution[i] - s.old_solution[i]) / dt;
@@ -1046,13 +1092,13 @@ namespace surfin
             throw StepFailure("the transferred history has det F <= 0");
       }
 
-      s.solution.reinit(dof_handler.n_dofs());
+      s.solution.reinit(n_dofs);
       if (parameters.element == ElementType::p1p1)
         for (unsigned int p = 0; p < cloud.size(); ++p)
           if (point_dofs[p][2] != invalid_dof)
             s.solution[point_dofs[p][2]] = cloud.phi[p];
       s.old_solution = s.solution;
-      s.velocity.reinit(dof_handler.n_dofs());
+      s.velocity.reinit(n_dofs);
       nodal_to_dofs(cloud.velocity, s.velocity);
       return statistics;
     }
@@ -1092,16 +1138,15 @@ namespace surfin
 
       // Total displacement from B_0 (and phi for P1P1).
       Vector<double> total = s.solution;
-      Vector<double> mesh_displacement(dof_handler.n_dofs());
+      Vector<double> mesh_displacement(n_dofs);
       nodal_to_dofs(s.cloud.u, mesh_displacement);
       for (unsigned int i = 0; i < total.size(); ++i)
         if (dof_is_displacement[i])
           total[i] += mesh_displacement[i];
 
-      Vector<double> pressure(triangulation.n_active_cells()),
-        volume_ratio(triangulation.n_active_cells()),
-        von_mises(triangulation.n_active_cells()),
-        plastic_strain(triangulation.n_active_cells());
+      const std::size_t n_cells = s.mesh.cells.size();
+      Vector<double>    pressure(n_cells), volume_ratio(n_cells),
+        von_mises(n_cells), plastic_strain(n_cells);
       for_each_cell(
         [&](const CellGeometry &geometry, const LocalValues &local) {
           const CellResults r =
@@ -1122,6 +1167,7 @@ namespace surfin
           interpretation.push_back(
             DataComponentInterpretation::component_is_scalar);
         }
+      build_dof_handler();
       DataOut<2> data_out;
       data_out.attach_dof_handler(dof_handler);
       data_out.add_data_vector(total,

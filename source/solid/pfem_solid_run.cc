@@ -156,7 +156,7 @@ namespace surfin
                 << (parameters.remesh ? " PFEM" : " FEM") << ", "
                 << state->cloud.size() << " points, "
                 << state->mesh.cells.size() << " elements, "
-                << dof_handler.n_dofs() << " unknowns" << std::endl;
+                << n_dofs << " unknowns" << std::endl;
 
       const auto   wall_start = std::chrono::steady_clock::now();
       const double start_time = state->time;

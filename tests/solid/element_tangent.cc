@@ -47,7 +47,12 @@ namespace
     DoFHandler<2> dof_handler(tria);
     dof_handler.distribute_dofs(*fe);
     surfin::solid::CellGeometryTable geometry_table;
-    geometry_table.reinit(dof_handler, three_point_triangle_rule());
+    const auto                       cell = tria.begin_active();
+    geometry_table.reinit(
+      *fe,
+      three_point_triangle_rule(),
+      tria.get_vertices(),
+      {{cell->vertex_index(0), cell->vertex_index(1), cell->vertex_index(2)}});
     const auto geometry = geometry_table.cell(0);
 
     // The table's shape values, gradients and JxW from the affine map are

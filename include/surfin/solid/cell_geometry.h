@@ -3,9 +3,9 @@
 
 #include <deal.II/base/quadrature.h>
 #include <deal.II/base/tensor.h>
-#include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe.h>
 
+#include <array>
 #include <vector>
 
 namespace surfin
@@ -71,10 +71,14 @@ namespace surfin
     class CellGeometryTable
     {
     public:
-      /// Evaluate on every active cell of @p dof_handler.
+      /// Evaluate @p fe on the straight-sided triangles @p cells, whose
+      /// corners are indices into @p vertices (for a deal.II mesh: cell k is
+      /// the active cell k, listing its vertices in deal.II's order).
       void
-      reinit(const dealii::DoFHandler<2> &dof_handler,
-             const dealii::Quadrature<2> &quadrature);
+      reinit(const dealii::FiniteElement<2>                 &fe,
+             const dealii::Quadrature<2>                    &quadrature,
+             const std::vector<dealii::Point<2>>            &vertices,
+             const std::vector<std::array<unsigned int, 3>> &cells);
 
       /// The geometry of the cell with this active cell index.
       CellGeometry

@@ -150,12 +150,20 @@ namespace surfin
       std::unique_ptr<Scene>         scene;
       std::unique_ptr<ElementKernel> kernel;
 
-      // The mesh of the current step and its finite element space.
-      dealii::Triangulation<2>             triangulation;
+      // The finite element space on the mesh of the current step (state
+      // holds the cells and points).
       std::unique_ptr<dealii::FESystem<2>> fe;
       dealii::MappingFE<2>                 mapping;
       dealii::Quadrature<2>                quadrature;
-      dealii::DoFHandler<2>                dof_handler;
+      dealii::types::global_dof_index      n_dofs = 0;
+      /// The dofs of cell k: cell_dof_indices[k * dofs per cell + i].
+      std::vector<dealii::types::global_dof_index> cell_dof_indices;
+      /// The mesh as deal.II objects, and whether they are those of the mesh
+      /// in state. TRI3 and P1P1 (unknowns at points only) need them only for
+      /// the output; TRI6 for its mid-edge dofs.
+      dealii::Triangulation<2> triangulation;
+      dealii::DoFHandler<2>    dof_handler;
+      bool                     dof_handler_current = false;
       /// Shape functions and JxW on the mesh B_n of the step, and whether
       /// they belong to the present vertex positions.
       CellGeometryTable                 cell_geometry;
@@ -219,13 +227,19 @@ namespace surfin
       /// Seed points, first alpha-shape mesh, zero history.
       void
       create_initial_state();
-      /// Triangulation, dofs, constraints structure and matrix of the mesh
-      /// in state.
+      /// Whether all unknowns live at the points (TRI3, P1P1).
+      bool
+      vertex_dofs_only() const;
+      /// Dofs, constraints structure and matrix of the mesh in state.
       void
       setup_system();
-      /// The vertices of the triangulation to the placements of the points,
-      /// for a mesh with the same cells in the same order: the
-      /// triangulation, dofs, constraints structure and matrix stay valid.
+      /// Triangulation and dof_handler of the mesh in state, unless current;
+      /// unknowns at points are numbered as in point_dofs.
+      void
+      build_dof_handler();
+      /// The mesh to the placements of the points, for a mesh with the same
+      /// cells in the same order: dofs, constraints structure and matrix
+      /// stay valid.
       void
       move_vertices();
       double
