@@ -37,6 +37,16 @@ def run(binary, scene, folder, settings):
     return summary, rows
 
 
+def plot_run(ax, x, y, label, reached, full, unit, style="-"):
+    """One run's curve; a run that stopped before the full load ends in a cross, and its label says where."""
+    stopped = reached < full * (1 - 1e-9)
+    if stopped:
+        label += f" (stopped at {reached:.3g} {unit})"
+    line, = ax.plot(x, y, style, label=label)
+    if stopped:
+        ax.plot(x[-1:], y[-1:], "x", color=line.get_color(), markersize=9, markeredgewidth=2)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/asperity_shearing"))
@@ -103,9 +113,10 @@ def main():
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for scene, label, _ in cases:
         if scene == "highly_constrained_block" and not label.startswith("TRI3"):
-            _, rows = results[(scene, label)]
-            ax.plot([-float(r["monitor_uy"]) for r in rows], [-float(r["reaction_force_y"]) for r in rows],
-                    "--" if "FEM" in label.split()[-1] and label.endswith(" FEM") else "-", label=label)
+            summary, rows = results[(scene, label)]
+            plot_run(ax, [-float(r["monitor_uy"]) for r in rows], [-float(r["reaction_force_y"]) for r in rows],
+                     label, -summary["final_monitor_uy"], 0.2, "mm",
+                     "--" if label.endswith(" FEM") else "-")
     ax.set_xlabel("indenter displacement u_pre [mm]")
     ax.set_ylabel("indenter force -F_y [N/mm]")
     ax.grid(True, alpha=0.3)
@@ -117,10 +128,10 @@ def main():
     for ax, grid in zip(axes, (16, 32)):
         for scene, label, _ in cases:
             if scene == "moderately_constrained_block" and f"{grid}x{grid}" in label and "," not in label:
-                _, rows = results[(scene, label)]
+                summary, rows = results[(scene, label)]
                 # Against the load, not the step count: rollbacks add steps.
-                ax.plot([30 * float(r["time"]) / 10 for r in rows], [float(r["monitor_uy"]) for r in rows],
-                        label=label)
+                plot_run(ax, [30 * float(r["time"]) / 10 for r in rows], [float(r["monitor_uy"]) for r in rows],
+                         label, 30 * summary["final_time"] / 10, 30.0, "MPa")
         ax.set_xlabel("dead-load traction t_0 [MPa] (= time step x 0.03)")
         ax.set_ylabel("u_y^mid [mm]")
         ax.set_title(f"{grid}x{grid}")
