@@ -188,9 +188,11 @@ namespace surfin
 
       setup_system();
       state->solution.reinit(n_dofs);
+      // Points the alpha shape left in no cell have no unknowns.
       if (parameters.element == ElementType::p1p1)
         for (unsigned int p = 0; p < cloud.size(); ++p)
-          state->solution[point_dofs[p][2]] = cloud.phi[p];
+          if (point_dofs[p][2] != invalid_dof)
+            state->solution[point_dofs[p][2]] = cloud.phi[p];
       state->old_solution = state->solution;
       state->velocity.reinit(n_dofs);
     }

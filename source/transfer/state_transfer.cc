@@ -498,6 +498,15 @@ namespace surfin
       };
 
 
+      /// What PointServer::serve() did with a point.
+      enum class Outcome
+      {
+        served,
+        needs_wider_neighbourhood,
+        needs_complete_triangulation
+      };
+
+
       /// Serves new points from old ones: bitwise copies of coinciding
       /// points, interpolation (2.56) in background triangles, copies of the
       /// closest old point; counts how each point was served.
@@ -531,14 +540,15 @@ namespace surfin
         /**
          * Serve new point @p q from a Delaunay triangulation of old points
          * that contains all old points closer to it than @p covered_radius
-         * (infinity: all old points). Returns false, serving nothing, where
-         * the answer might differ in the triangulation of all old points:
-         * the closest vertex or the circumcircle of the containing triangle
-         * reaches beyond the covered radius, or the point lies outside the
-         * hull of a partial triangulation. @p face is where the point
-         * location starts and what it found.
+         * (infinity: all old points). Serves nothing where the answer might
+         * differ in the triangulation of all old points: where the closest
+         * vertex or the circumcircle of the containing triangle reaches
+         * beyond the covered radius (a wider neighbourhood may settle it),
+         * or where the point lies on or beyond the hull of a partial
+         * triangulation (only the complete one settles that). @p face is
+         * where the point location starts and what it found.
          */
-        bool
+        Outcome
         serve(const BackgroundTriangulation        &background,
               const double                          covered_radius,
               BackgroundTriangulation::Face_handle &face,
@@ -554,13 +564,13 @@ namespace surfin
           if (background.dimension() < 2)
             {
               if (!complete)
-                return false;
+                return Outcome::needs_complete_triangulation;
               copy_closest(lowest_closest_index(background,
                                                 p,
                                                 background.nearest_vertex(p)),
                            p,
                            q);
-              return true;
+              return Outcome::served;
             }
 
           BackgroundTriangulation::Locate_type location;
@@ -569,7 +579,7 @@ namespace surfin
           const auto nearest = background.nearest_vertex(p, face);
           if (std::sqrt(CGAL::squared_distance(nearest->point(), p)) >
               covered_radius)
-            return false;
+            return Outcome::needs_wider_neighbourhood;
 
           if (parameters.method == Method::background_triangle &&
               !coincides(nearest->point(), p))
@@ -589,13 +599,13 @@ namespace surfin
                       // Beyond a hull edge of a partial triangulation may
                       // lie old points it does not hold.
                       if (!complete)
-                        return false;
+                        return Outcome::needs_complete_triangulation;
                       continue;
                     }
                   const Triangle triangle(f);
-                  if (!complete && !triangle.circumcircle_within(
-                                     p, (1. - 1e-10) * covered_radius))
-                    return false;
+                  if (!complete &&
+                      !triangle.circumcircle_within(p, covered_radius))
+                    return Outcome::needs_wider_neighbourhood;
                   if (!best || triangle.is_better_than(*best))
                     best = triangle;
                 }
@@ -613,12 +623,12 @@ namespace surfin
                                     new_states,
                                     q);
                   ++statistics.n_interpolated;
-                  return true;
+                  return Outcome::served;
                 }
             }
 
           copy_closest(lowest_closest_index(background, p, nearest), p, q);
-          return true;
+          return Outcome::served;
         }
 
         TransferStatistics statistics;
@@ -874,26 +884,42 @@ namespace surfin
       // A few points, e.g. those of the cells a remesh changed, are served
       // from Delaunay triangulations of the old points around them, whose
       // answers are checked to be those of the triangulation of all old
-      // points; doubling the neighbourhood until they are.
+      // points; doubling the neighbourhood until they are, while it holds
+      // less than half of the old points.
+      std::vector<std::size_t> for_complete;
       if (8 * pending.size() < old_states.n_points())
         {
           const PointGrid grid(old_states.positions, bounding_box);
-          for (unsigned int rings = 3;
-               !pending.empty() && rings * grid.cell_size() < diameter;
-               rings *= 2)
+          for (unsigned int rings = 3; !pending.empty(); rings *= 2)
             {
-              const BackgroundTriangulation local_background = make_background(
-                old_states.positions,
-                grid.points_near(new_states.positions, pending, rings));
-              const double covered_radius = rings * grid.cell_size();
+              const std::vector<unsigned int> near =
+                grid.points_near(new_states.positions, pending, rings);
+              if (2 * near.size() > old_states.n_points())
+                break;
+              const BackgroundTriangulation local_background =
+                make_background(old_states.positions, near);
+              // The margin covers the round-off of the grid cells and of the
+              // circumcenters.
+              const double covered_radius =
+                (1. - 1e-10) * rings * grid.cell_size();
               BackgroundTriangulation::Face_handle face;
               std::vector<std::size_t>             still_pending;
               for (const std::size_t q : pending)
-                if (!server.serve(local_background, covered_radius, face, q))
-                  still_pending.push_back(q);
+                switch (server.serve(local_background, covered_radius, face, q))
+                  {
+                    case Outcome::needs_wider_neighbourhood:
+                      still_pending.push_back(q);
+                      break;
+                    case Outcome::needs_complete_triangulation:
+                      for_complete.push_back(q);
+                      break;
+                    case Outcome::served:
+                      break;
+                  }
               pending = std::move(still_pending);
             }
         }
+      pending.insert(pending.end(), for_complete.begin(), for_complete.end());
 
       if (!pending.empty())
         {

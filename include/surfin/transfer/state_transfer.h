@@ -145,7 +145,8 @@ namespace surfin
      * doubled where it is not, and the complete triangulation built only for
      * the points where that does not settle it (outside the hull, slivers).
      * Where four old points lie on one circle, the Delaunay triangulation is
-     * not unique, and the two ways may choose different triangles.
+     * not unique, and the two ways may choose different triangles; where old
+     * points share a position, they may keep different ones of them.
      *
      * If the old points span no triangle (fewer than three, or all on one
      * line), BTM copies from the closest old point as well; the closest-point
