@@ -279,15 +279,16 @@ namespace surfin
           std::vector<global_dof_index> dofs(dofs_per_cell);
           for (const auto &cell : dof_handler.active_cell_iterators())
             {
-              // The cell geometry reads the corners from the mesh.
               for (unsigned int v = 0; v < 3; ++v)
-                AssertThrow(cell->vertex_index(v) ==
-                              cells[cell->active_cell_index()][v],
-                            ExcInternalError());
-              for (unsigned int v = 0; v < 3; ++v)
-                for (unsigned int c = 0; c < n_components; ++c)
-                  point_dofs[cell->vertex_index(v)][c] =
-                    cell->vertex_dof_index(v, c);
+                {
+                  // The cell geometry reads the corners from the mesh.
+                  AssertThrow(cell->vertex_index(v) ==
+                                cells[cell->active_cell_index()][v],
+                              ExcInternalError());
+                  for (unsigned int c = 0; c < n_components; ++c)
+                    point_dofs[cell->vertex_index(v)][c] =
+                      cell->vertex_dof_index(v, c);
+                }
               cell->get_dof_indices(dofs);
               std::copy(dofs.begin(),
                         dofs.end(),

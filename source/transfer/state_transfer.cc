@@ -528,9 +528,7 @@ namespace surfin
         bool
         copy_if_coincident(const unsigned int candidate, const std::size_t q)
         {
-          if (candidate >= old_states.n_points() ||
-              old_states.positions[candidate].distance(
-                new_states.positions[q]) > coincidence_distance)
+          if (candidate >= old_states.n_points() || !coincides(candidate, q))
             return false;
           copy_point(old_states, candidate, new_states, q);
           ++statistics.n_coincident;
@@ -568,7 +566,6 @@ namespace surfin
               copy_closest(lowest_closest_index(background,
                                                 p,
                                                 background.nearest_vertex(p)),
-                           p,
                            q);
               return Outcome::served;
             }
@@ -582,7 +579,7 @@ namespace surfin
             return Outcome::needs_wider_neighbourhood;
 
           if (parameters.method == Method::background_triangle &&
-              !coincides(nearest->point(), p))
+              !coincides(nearest->info(), q))
             {
               // The triangles that contain p: two if it lies on an edge,
               // none outside the hull. On an edge both interpolate alike,
@@ -627,7 +624,7 @@ namespace surfin
                 }
             }
 
-          copy_closest(lowest_closest_index(background, p, nearest), p, q);
+          copy_closest(lowest_closest_index(background, p, nearest), q);
           return Outcome::served;
         }
 
@@ -670,23 +667,21 @@ namespace surfin
           return lowest;
         }
 
+        /// Whether old point @p old_point and new point @p q coincide.
         bool
-        coincides(const CGALPoint &old_point, const CGALPoint &p) const
+        coincides(const unsigned int old_point, const std::size_t q) const
         {
-          return std::sqrt(CGAL::squared_distance(old_point, p)) <=
-                 coincidence_distance;
+          return old_states.positions[old_point].distance(
+                   new_states.positions[q]) <= coincidence_distance;
         }
 
-        /// Copy the closest old point @p closest to new point @p q (at @p p),
-        /// counted as coinciding if it does.
+        /// Copy the closest old point @p closest to new point @p q, counted
+        /// as coinciding if it does.
         void
-        copy_closest(const unsigned int closest,
-                     const CGALPoint   &p,
-                     const std::size_t  q)
+        copy_closest(const unsigned int closest, const std::size_t q)
         {
-          const auto &x = old_states.positions[closest];
           copy_point(old_states, closest, new_states, q);
-          if (coincides(CGALPoint(x[0], x[1]), p))
+          if (coincides(closest, q))
             ++statistics.n_coincident;
           else
             ++statistics.n_closest_point;
