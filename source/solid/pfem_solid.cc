@@ -12,6 +12,7 @@
 #include <surfin/solid/pfem_solid.h>
 #include <surfin/solid/point_sparsity.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -366,6 +367,20 @@ namespace surfin
       system_matrix.reinit(sparsity_pattern);
       system_rhs.reinit(n_dofs);
       cell_geometry_valid = false;
+
+      std::vector<bool> unconstrained(cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          const auto dofs = cell_dof_indices.begin() + k * dofs_per_cell;
+          unconstrained[k] =
+            std::none_of(dofs, dofs + dofs_per_cell, [&](const auto dof) {
+              return constraints.is_constrained(dof);
+            });
+        }
+      cell_matrix_entries = cell_entry_positions(sparsity_pattern,
+                                                 cell_dof_indices,
+                                                 dofs_per_cell,
+                                                 unconstrained);
     }
 
 
@@ -494,6 +509,13 @@ namespace surfin
       const unsigned int n = fe->n_dofs_per_cell();
       FullMatrix<double> cell_matrix(n, n);
       Vector<double>     cell_residual(n);
+      // deal.II keeps the matrix entries in one array, in the order of the
+      // sparsity pattern's global entry indices (row by row, the diagonal
+      // first in each row of a square matrix).
+      double *const matrix_values = &system_matrix.diag_element(0);
+      Assert(&system_matrix.diag_element(n_dofs - 1) ==
+               matrix_values + sparsity_pattern(n_dofs - 1, n_dofs - 1),
+             ExcInternalError());
 
       for_each_cell([&](const CellGeometry &geometry,
                         const LocalValues  &local) {
@@ -509,16 +531,24 @@ namespace surfin
         for (unsigned int i = 0; i < n; ++i)
           internal_forces[dofs[i]] += cell_residual[i];
         cell_residual *= -1.0;
-        // Cells without constrained dofs add directly: what
-        // distribute_local_to_global() does for them, without its sorting
-        // and bookkeeping.
-        bool constrained = false;
-        for (const auto dof : dofs)
-          constrained = constrained || constraints.is_constrained(dof);
-        if (!constrained)
+        // Cells without constrained dofs (those with matrix positions) add
+        // directly: what distribute_local_to_global() does for them, without
+        // its sorting, bookkeeping and searches in the sparsity pattern.
+        const unsigned int *entry =
+          cell_matrix_entries.data() + std::size_t(local.cell_index) * n * n;
+        Assert((*entry != numbers::invalid_unsigned_int) ==
+                 std::none_of(dofs.begin(),
+                              dofs.end(),
+                              [&](const auto dof) {
+                                return constraints.is_constrained(dof);
+                              }),
+               ExcInternalError());
+        if (*entry != numbers::invalid_unsigned_int)
           {
             if (with_matrix)
-              system_matrix.add(dofs, cell_matrix);
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  matrix_values[*entry++] += cell_matrix(i, j);
             for (unsigned int i = 0; i < n; ++i)
               system_rhs[dofs[i]] += cell_residual[i];
           }

@@ -66,5 +66,67 @@ namespace surfin
       // Sorts each row, the diagonal first.
       pattern.copy_from(n_dofs, n_dofs, rows.begin(), rows.end());
     }
+
+
+    std::vector<unsigned int>
+    cell_entry_positions(
+      const dealii::SparsityPattern                      &pattern,
+      const std::vector<dealii::types::global_dof_index> &cell_dof_indices,
+      const unsigned int                                  dofs_per_cell,
+      const std::vector<bool>                            &included)
+    {
+      constexpr unsigned int invalid = dealii::numbers::invalid_unsigned_int;
+      if (pattern.n_nonzero_elements() >= invalid)
+        throw std::invalid_argument(
+          "cell_entry_positions: too many matrix entries for 32 bits");
+      const std::size_t         n_cells = included.size();
+      const unsigned int        n_rows  = pattern.n_rows();
+      std::vector<unsigned int> positions(n_cells * dofs_per_cell *
+                                            dofs_per_cell,
+                                          invalid);
+
+      // The rows of the included cells (k * dofs_per_cell + i), sorted by
+      // their dof (a counting sort).
+      std::vector<unsigned int> start(n_rows + 1, 0);
+      for (std::size_t k = 0; k < n_cells; ++k)
+        if (included[k])
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            ++start[cell_dof_indices[k * dofs_per_cell + i] + 1];
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      std::vector<unsigned int> cell_rows(start.back());
+      std::vector<unsigned int> end(start.begin(), start.end() - 1);
+      for (std::size_t k = 0; k < n_cells; ++k)
+        if (included[k])
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            cell_rows[end[cell_dof_indices[k * dofs_per_cell + i]]++] =
+              k * dofs_per_cell + i;
+
+      std::vector<unsigned int> position_of_column(pattern.n_cols(), invalid);
+      for (unsigned int row = 0; row < n_rows; ++row)
+        {
+          for (auto entry = pattern.begin(row); entry != pattern.end(row);
+               ++entry)
+            position_of_column[entry->column()] = entry->global_index();
+          for (unsigned int r = start[row]; r < start[row + 1]; ++r)
+            {
+              const auto dofs = cell_dof_indices.begin() +
+                                cell_rows[r] / dofs_per_cell * dofs_per_cell;
+              auto position =
+                positions.begin() + std::size_t(cell_rows[r]) * dofs_per_cell;
+              for (unsigned int j = 0; j < dofs_per_cell; ++j, ++position)
+                {
+                  *position = position_of_column[dofs[j]];
+                  if (*position == invalid)
+                    throw std::invalid_argument(
+                      "cell_entry_positions: a coupling of a cell is not in "
+                      "the sparsity pattern");
+                }
+            }
+          for (auto entry = pattern.begin(row); entry != pattern.end(row);
+               ++entry)
+            position_of_column[entry->column()] = invalid;
+        }
+      return positions;
+    }
   } // namespace solid
 } // namespace surfin

@@ -4,6 +4,11 @@
 // which the solver used before, for TRI3 (2 components) and P1P1 (3), with
 // fixed values on parts of the boundary; and it refuses constraints that
 // couple unknowns.
+//
+// cell_entry_positions() must give, for every cell without constrained
+// dofs, the global entry index SparsityPattern::operator() finds for each
+// coupling, and invalid for the other cells; a cell whose couplings the
+// pattern lacks is refused.
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -14,6 +19,7 @@
 
 #include <surfin/solid/point_sparsity.h>
 
+#include <algorithm>
 #include <iostream>
 
 using namespace dealii;
@@ -95,6 +101,51 @@ namespace
               << reference.n_nonzero_elements()
               << " entries; same as DoFTools: "
               << (same_pattern(direct, reference) ? "yes" : "no") << std::endl;
+
+    const unsigned int                   n = fe.n_dofs_per_cell();
+    std::vector<types::global_dof_index> cell_dofs;
+    std::vector<bool>                    unconstrained;
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        cell_dofs.insert(cell_dofs.end(), dofs.begin(), dofs.end());
+        unconstrained.push_back(
+          std::none_of(dofs.begin(), dofs.end(), [&](const auto dof) {
+            return constraints.is_constrained(dof);
+          }));
+      }
+    const auto positions =
+      surfin::solid::cell_entry_positions(direct, cell_dofs, n, unconstrained);
+    unsigned int n_included = 0, n_wrong = 0;
+    for (std::size_t k = 0; k < unconstrained.size(); ++k)
+      {
+        n_included += unconstrained[k];
+        for (unsigned int i = 0; i < n; ++i)
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const unsigned int expected =
+                unconstrained[k]
+                  ? direct(cell_dofs[k * n + i], cell_dofs[k * n + j])
+                  : numbers::invalid_unsigned_int;
+              n_wrong += positions[(k * n + i) * n + j] != expected;
+            }
+      }
+    std::cout << "  cell entry positions of " << n_included << " of "
+              << unconstrained.size()
+              << " cells (those without fixed dofs), wrong: " << n_wrong
+              << std::endl;
+    try
+      {
+        surfin::solid::cell_entry_positions(
+          direct, cell_dofs, n, std::vector<bool>(unconstrained.size(), true));
+        std::cout << "  a cell with couplings outside the pattern was accepted"
+                  << std::endl;
+      }
+    catch (const std::invalid_argument &error)
+      {
+        std::cout << "  " << error.what() << std::endl;
+      }
 
     AffineConstraints<double> coupling;
     coupling.add_line(0);

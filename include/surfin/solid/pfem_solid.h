@@ -171,6 +171,13 @@ namespace surfin
       dealii::AffineConstraints<double> constraints;
       dealii::SparsityPattern           sparsity_pattern;
       dealii::SparseMatrix<double>      system_matrix;
+      /**
+       * For each cell without constrained dofs, the positions of its cell
+       * matrix entries (row by row) in the value array of system_matrix, so
+       * that assemble() adds them without searching the sparsity pattern;
+       * invalid for the other cells.
+       */
+      std::vector<unsigned int> cell_matrix_entries;
       /// Factors of a tangent (its symbolic analysis lives as long as the
       /// sparsity pattern), the preconditioner of GMRES until refreshed.
       SparseLU tangent_lu;

@@ -32,5 +32,23 @@ namespace surfin
       const dealii::types::global_dof_index    n_dofs,
       const dealii::AffineConstraints<double> &constraints,
       dealii::SparsityPattern                 &pattern);
+
+    /**
+     * Where the cell matrices go in a matrix of @p pattern: for each cell k
+     * with included[k], the global entry indices (positions in the matrix's
+     * value array) of its couplings (i, j), i, j < @p dofs_per_cell, at
+     * [(k * dofs_per_cell + i) * dofs_per_cell + j], for cell dofs
+     * cell_dof_indices[k * dofs_per_cell + i]; invalid_unsigned_int for the
+     * other cells. Built row by row from a table of the row's entries by
+     * column, which costs a fraction of a search in the pattern per entry.
+     * Throws std::invalid_argument if a coupling of an included cell is not
+     * in the pattern or the pattern has more entries than 32 bits count.
+     */
+    std::vector<unsigned int>
+    cell_entry_positions(
+      const dealii::SparsityPattern                      &pattern,
+      const std::vector<dealii::types::global_dof_index> &cell_dof_indices,
+      const unsigned int                                  dofs_per_cell,
+      const std::vector<bool>                            &included);
   } // namespace solid
 } // namespace surfin
