@@ -369,18 +369,23 @@ namespace surfin
       cell_geometry_valid = false;
 
       std::vector<bool> unconstrained(cells.size());
-      for (std::size_t k = 0; k < cells.size(); ++k)
-        {
-          const auto dofs = cell_dof_indices.begin() + k * dofs_per_cell;
-          unconstrained[k] =
-            std::none_of(dofs, dofs + dofs_per_cell, [&](const auto dof) {
-              return constraints.is_constrained(dof);
-            });
-        }
+      for (unsigned int k = 0; k < cells.size(); ++k)
+        unconstrained[k] = !has_constrained_dof(k);
       cell_matrix_entries = cell_entry_positions(sparsity_pattern,
                                                  cell_dof_indices,
                                                  dofs_per_cell,
                                                  unconstrained);
+    }
+
+
+    bool
+    PFEMSolid::has_constrained_dof(const unsigned int cell) const
+    {
+      const unsigned int n = fe->n_dofs_per_cell();
+      const auto dofs      = cell_dof_indices.begin() + std::size_t(cell) * n;
+      return std::any_of(dofs, dofs + n, [&](const auto dof) {
+        return constraints.is_constrained(dof);
+      });
     }
 
 
@@ -537,11 +542,7 @@ namespace surfin
         const unsigned int *entry =
           cell_matrix_entries.data() + std::size_t(local.cell_index) * n * n;
         Assert((*entry != numbers::invalid_unsigned_int) ==
-                 std::none_of(dofs.begin(),
-                              dofs.end(),
-                              [&](const auto dof) {
-                                return constraints.is_constrained(dof);
-                              }),
+                 !has_constrained_dof(local.cell_index),
                ExcInternalError());
         if (*entry != numbers::invalid_unsigned_int)
           {

@@ -1,7 +1,7 @@
+#include <surfin/base/key_groups.h>
 #include <surfin/solid/point_sparsity.h>
 
 #include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
 namespace surfin
@@ -24,28 +24,23 @@ namespace surfin
           throw std::invalid_argument(
             "make_point_sparsity_pattern: a constraint couples unknowns");
 
-      // The points each point shares a cell with, itself included, in
-      // compressed rows (a counting sort by point).
-      const std::size_t         n_points = point_dofs.size();
-      std::vector<unsigned int> row_start(n_points + 1, 0);
-      for (const auto &cell : cells)
-        for (const unsigned int p : cell)
-          row_start[p + 1] += 3;
-      std::partial_sum(row_start.begin(), row_start.end(), row_start.begin());
-      std::vector<unsigned int> neighbours(row_start.back());
-      std::vector<unsigned int> end(row_start.begin(), row_start.end() - 1);
-      for (const auto &cell : cells)
-        for (const unsigned int p : cell)
-          for (const unsigned int q : cell)
-            neighbours[end[p]++] = q;
+      // The points each point shares a cell with, itself included (with
+      // repetitions).
+      const std::size_t n_points = point_dofs.size();
+      auto neighbours            = base::group_by_key(n_points, [&](auto emit) {
+        for (const auto &cell : cells)
+          for (const unsigned int p : cell)
+            for (const unsigned int q : cell)
+              emit(p, q);
+      });
 
       std::vector<std::vector<global_dof_index>> rows(n_dofs);
       for (std::size_t p = 0; p < n_points; ++p)
         {
-          if (row_start[p] == row_start[p + 1])
+          if (neighbours.start[p] == neighbours.start[p + 1])
             continue;
-          const auto first = neighbours.begin() + row_start[p];
-          auto       last  = neighbours.begin() + row_start[p + 1];
+          const auto first = neighbours.items.begin() + neighbours.start[p];
+          auto       last  = neighbours.items.begin() + neighbours.start[p + 1];
           std::sort(first, last);
           last = std::unique(first, last);
 
@@ -85,21 +80,14 @@ namespace surfin
                                             dofs_per_cell,
                                           invalid);
 
-      // The rows of the included cells (k * dofs_per_cell + i), sorted by
-      // their dof (a counting sort).
-      std::vector<unsigned int> start(n_rows + 1, 0);
-      for (std::size_t k = 0; k < n_cells; ++k)
-        if (included[k])
-          for (unsigned int i = 0; i < dofs_per_cell; ++i)
-            ++start[cell_dof_indices[k * dofs_per_cell + i] + 1];
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      std::vector<unsigned int> cell_rows(start.back());
-      std::vector<unsigned int> end(start.begin(), start.end() - 1);
-      for (std::size_t k = 0; k < n_cells; ++k)
-        if (included[k])
-          for (unsigned int i = 0; i < dofs_per_cell; ++i)
-            cell_rows[end[cell_dof_indices[k * dofs_per_cell + i]]++] =
-              k * dofs_per_cell + i;
+      // The rows k * dofs_per_cell + i of the included cells, by their dof.
+      const auto cell_rows = base::group_by_key(n_rows, [&](auto emit) {
+        for (std::size_t k = 0; k < n_cells; ++k)
+          if (included[k])
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              emit(cell_dof_indices[k * dofs_per_cell + i],
+                   k * dofs_per_cell + i);
+      });
 
       std::vector<unsigned int> position_of_column(pattern.n_cols(), invalid);
       for (unsigned int row = 0; row < n_rows; ++row)
@@ -107,12 +95,15 @@ namespace surfin
           for (auto entry = pattern.begin(row); entry != pattern.end(row);
                ++entry)
             position_of_column[entry->column()] = entry->global_index();
-          for (unsigned int r = start[row]; r < start[row + 1]; ++r)
+          for (unsigned int r = cell_rows.start[row];
+               r < cell_rows.start[row + 1];
+               ++r)
             {
-              const auto dofs = cell_dof_indices.begin() +
-                                cell_rows[r] / dofs_per_cell * dofs_per_cell;
+              const unsigned int cell_row = cell_rows.items[r];
+              const auto         dofs     = cell_dof_indices.begin() +
+                                cell_row / dofs_per_cell * dofs_per_cell;
               auto position =
-                positions.begin() + std::size_t(cell_rows[r]) * dofs_per_cell;
+                positions.begin() + std::size_t(cell_row) * dofs_per_cell;
               for (unsigned int j = 0; j < dofs_per_cell; ++j, ++position)
                 {
                   *position = position_of_column[dofs[j]];

@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <surfin/base/key_groups.h>
 #include <surfin/transfer/state_transfer.h>
 
 #include <algorithm>
@@ -367,18 +368,11 @@ namespace surfin
           for (unsigned int d = 0; d < 2; ++d)
             n_cells[d] = static_cast<unsigned int>(extent[d] / size) + 1;
 
-          // A counting sort by cell.
-          cell_start.assign(n_cells[0] * n_cells[1] + 1, 0);
-          for (const auto &x : positions)
-            ++cell_start[cell_of(x) + 1];
-          std::partial_sum(cell_start.begin(),
-                           cell_start.end(),
-                           cell_start.begin());
-          sorted_points.resize(positions.size());
-          std::vector<unsigned int> next(cell_start.begin(),
-                                         cell_start.end() - 1);
-          for (unsigned int i = 0; i < positions.size(); ++i)
-            sorted_points[next[cell_of(positions[i])]++] = i;
+          points_by_cell =
+            base::group_by_key(n_cells[0] * n_cells[1], [&](auto emit) {
+              for (unsigned int i = 0; i < positions.size(); ++i)
+                emit(cell_of(positions[i]), i);
+            });
         }
 
         double
@@ -413,8 +407,10 @@ namespace surfin
           for (unsigned int c = 0; c < selected.size(); ++c)
             if (selected[c])
               points.insert(points.end(),
-                            sorted_points.begin() + cell_start[c],
-                            sorted_points.begin() + cell_start[c + 1]);
+                            points_by_cell.items.begin() +
+                              points_by_cell.start[c],
+                            points_by_cell.items.begin() +
+                              points_by_cell.start[c + 1]);
           return points;
         }
 
@@ -441,8 +437,8 @@ namespace surfin
         dealii::Point<2>            origin;
         double                      size;
         std::array<unsigned int, 2> n_cells;
-        std::vector<unsigned int>   cell_start;
-        std::vector<unsigned int>   sorted_points;
+        /// The points in each grid cell.
+        base::KeyGroups points_by_cell;
       };
 
 

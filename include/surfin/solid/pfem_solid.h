@@ -316,6 +316,9 @@ namespace surfin
       /// Positions of the quadrature points, moved by @p displacement if given.
       std::vector<dealii::Point<2>>
       quadrature_points(const dealii::Vector<double> *displacement);
+      /// Whether one of the dofs of @p cell is constrained.
+      bool
+      has_constrained_dof(const unsigned int cell) const;
       /// Values per point into the displacement dofs (TRI6 mid-edge nodes:
       /// mean of the edge's end points).
       void
