@@ -603,6 +603,27 @@ namespace surfin
     }
 
 
+    std::vector<dealii::types::global_dof_index>
+    PFEMSolid::factorisation_patch() const
+    {
+      const auto       &cells = state->mesh.cells;
+      const auto       &marks = remeshed_since_factorisation;
+      std::vector<bool> in_patch(state->cloud.size(), false);
+      if (marks.size() == in_patch.size())
+        for (const auto &cell : cells)
+          if (marks[cell[0]] || marks[cell[1]] || marks[cell[2]])
+            for (const unsigned int p : cell)
+              in_patch[p] = true;
+      std::vector<dealii::types::global_dof_index> patch;
+      for (unsigned int p = 0; p < in_patch.size(); ++p)
+        if (in_patch[p])
+          for (const auto dof : point_dofs[p])
+            if (dof != invalid_dof)
+              patch.push_back(dof);
+      return patch;
+    }
+
+
     double
     PFEMSolid::phi_weight() const
     {
@@ -727,7 +748,14 @@ namespace surfin
           {
             dealii::TimerOutput::Scope timer(computing_timer, "solve");
             bool                       solved = false;
-            if (tangent_lu_valid && parameters.gmres_iterations > 0)
+            // The factors corrected on the patch around the cells remeshed
+            // since they were computed; a patch of more than a quarter of
+            // the unknowns costs about as much as factorising anew.
+            const auto patch =
+              tangent_lu_valid ? factorisation_patch()
+                               : std::vector<dealii::types::global_dof_index>();
+            if (tangent_lu_valid && parameters.gmres_iterations > 0 &&
+                patch.size() <= n_dofs / 4)
               {
                 // An inexact Newton step, with the rate of quadratic
                 // convergence of this step's last two iterations (in the
@@ -761,12 +789,24 @@ namespace surfin
                 delta = 0;
                 try
                   {
-                    gmres.solve(system_matrix, delta, system_rhs, tangent_lu);
+                    const PatchCorrectedLU preconditioner(tangent_lu,
+                                                          system_matrix,
+                                                          patch);
+                    gmres.solve(system_matrix,
+                                delta,
+                                system_rhs,
+                                preconditioner);
                     solved = true;
                     if (parameters.verbose_newton)
-                      std::cout
-                        << "    GMRES with reused LU: " << control.last_step()
-                        << " iterations" << std::endl;
+                      {
+                        std::cout
+                          << "    GMRES with reused LU: " << control.last_step()
+                          << " iterations";
+                        if (!patch.empty())
+                          std::cout << " (corrected on " << patch.size()
+                                    << " unknowns)";
+                        std::cout << std::endl;
+                      }
                   }
                 catch (const dealii::SolverControl::NoConvergence &)
                   {
@@ -774,6 +814,10 @@ namespace surfin
                       std::cout << "    GMRES with reused LU stalled, "
                                    "refactorising"
                                 << std::endl;
+                  }
+                catch (const std::runtime_error &)
+                  {
+                    // A singular patch block: factorise the whole tangent.
                   }
               }
             if (!solved)
@@ -791,6 +835,7 @@ namespace surfin
                   }
                 tangent_lu.vmult(delta, system_rhs);
                 tangent_lu_valid = true;
+                remeshed_since_factorisation.assign(state->cloud.size(), false);
               }
           }
           constraints.distribute(delta);
@@ -1084,6 +1129,11 @@ namespace surfin
                          statistics.n_removed == 0 &&
                          mesh.cells == s.mesh.cells;
             s.mesh = std::move(mesh);
+            remeshed_since_factorisation.resize(cloud.size(), false);
+            for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
+              if (kept_cell_origin[c] == dealii::numbers::invalid_unsigned_int)
+                for (const unsigned int p : s.mesh.cells[c])
+                  remeshed_since_factorisation[p] = true;
           }
         if (same_cells)
           move_vertices();

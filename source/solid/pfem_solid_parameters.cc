@@ -134,8 +134,12 @@ namespace surfin
           "their numbering (TRI3 and P1P1 number them by point; no point "
           "inserted or removed) and are refreshed at the first step after "
           "each restart file and after a rollback, so that a resumed run "
-          "repeats the uninterrupted one bit for bit. 0: factorise in every "
-          "iteration.");
+          "repeats the uninterrupted one bit for bit. Around the cells that "
+          "remeshes created since the factorisation (their points and the "
+          "cells touching them) the preconditioner adds an exact solve with "
+          "the present tangent; a patch of more than a quarter of the "
+          "unknowns is factorised with the whole tangent instead. 0: "
+          "factorise in every iteration.");
         prm.declare_entry("reuse tolerance",
                           "1e-10",
                           Patterns::Double(0),

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
 
 #include <surfin/solid/sparse_lu.h>
 
@@ -170,6 +171,60 @@ namespace surfin
       AssertThrow(status == UMFPACK_OK,
                   dealii::ExcMessage("UMFPACK's solve failed (status " +
                                      std::to_string(status) + ")"));
+    }
+
+
+    PatchCorrectedLU::PatchCorrectedLU(
+      const SparseLU                                     &factors,
+      const dealii::SparseMatrix<double>                 &matrix,
+      const std::vector<dealii::types::global_dof_index> &patch)
+        : factors(factors)
+        , matrix(matrix)
+        , patch(patch)
+    {
+      if (patch.empty())
+        return;
+      const unsigned int        invalid = dealii::numbers::invalid_unsigned_int;
+      std::vector<unsigned int> local(matrix.m(), invalid);
+      for (unsigned int i = 0; i < patch.size(); ++i)
+        {
+          Assert(local[patch[i]] == invalid,
+                 dealii::ExcMessage("The patch lists an unknown twice."));
+          local[patch[i]] = i;
+        }
+      dealii::DynamicSparsityPattern pattern(patch.size());
+      for (unsigned int i = 0; i < patch.size(); ++i)
+        for (auto entry = matrix.begin(patch[i]); entry != matrix.end(patch[i]);
+             ++entry)
+          if (local[entry->column()] != invalid)
+            pattern.add(i, local[entry->column()]);
+      block_pattern.copy_from(pattern);
+      block.reinit(block_pattern);
+      for (unsigned int i = 0; i < patch.size(); ++i)
+        for (auto entry = matrix.begin(patch[i]); entry != matrix.end(patch[i]);
+             ++entry)
+          if (local[entry->column()] != invalid)
+            block.set(i, local[entry->column()], entry->value());
+      block_factors.factorize(block);
+      block_residual.reinit(patch.size());
+      block_correction.reinit(patch.size());
+    }
+
+
+    void
+    PatchCorrectedLU::vmult(dealii::Vector<double>       &dst,
+                            const dealii::Vector<double> &src) const
+    {
+      factors.vmult(dst, src);
+      if (patch.empty())
+        return;
+      residual.reinit(src.size(), true);
+      matrix.residual(residual, dst, src);
+      for (unsigned int i = 0; i < patch.size(); ++i)
+        block_residual[i] = residual[patch[i]];
+      block_factors.vmult(block_correction, block_residual);
+      for (unsigned int i = 0; i < patch.size(); ++i)
+        dst[patch[i]] += block_correction[i];
     }
   } // namespace solid
 } // namespace surfin

@@ -184,6 +184,9 @@ namespace surfin
       /// Whether tangent_lu holds factors of a tangent with the present
       /// numbering of the unknowns.
       bool tangent_lu_valid = false;
+      /// Per point: whether a remesh since tangent_lu was factorised made a
+      /// new cell with it. There the factors fit the tangent worst.
+      std::vector<bool> remeshed_since_factorisation;
       /// Per block (u, phi) r_1 / r_0^2 of the first Newton iteration of the
       /// last step (0: unknown), which sets the GMRES tolerance of the next
       /// step's first iteration. Forgotten with the LU factors after a
@@ -278,6 +281,10 @@ namespace surfin
       /// uninterrupted run must solve as it does) and after a rollback.
       void
       forget_solver_history();
+      /// The unknowns of the cells touching a point remeshed since the
+      /// factorisation: the patch on which PatchCorrectedLU corrects it.
+      std::vector<dealii::types::global_dof_index>
+      factorisation_patch() const;
       /// Newton iterations of one step; throws StepFailure.
       unsigned int
       solve_step(const double time, const double dt);

@@ -2,6 +2,7 @@
 #define surfin_solid_sparse_lu_h
 
 #include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include <vector>
@@ -75,6 +76,48 @@ namespace surfin
       std::vector<double>         control;
       mutable std::vector<long>   work_index;
       mutable std::vector<double> work;
+    };
+
+
+    /**
+     * Preconditioner from the LU factors of an earlier matrix M, corrected
+     * on a patch P of unknowns by an exact solve with the present matrix A
+     * (a multiplicative Schwarz step):
+     *   z = M^-1 r,   z_P += A_PP^-1 (r - A z)_P,
+     * so that the preconditioned residual r - A z vanishes on P.
+     *
+     * A remesh that changes cells changes the tangent there by O(1), while
+     * everywhere else it drifts slowly with the deformation; old factors
+     * then precondition well except near the changed cells, where GMRES
+     * stalls until the whole tangent is factorised again. With P the
+     * unknowns of the changed cells and their neighbours, the correction
+     * costs a factorisation of the small block A_PP, and a matrix product
+     * and a pair of small triangular solves per application.
+     */
+    class PatchCorrectedLU
+    {
+    public:
+      /// @p factors and @p matrix are kept by reference. @p patch lists
+      /// distinct unknowns; an empty patch gives the plain factors.
+      PatchCorrectedLU(
+        const SparseLU                                     &factors,
+        const dealii::SparseMatrix<double>                 &matrix,
+        const std::vector<dealii::types::global_dof_index> &patch);
+
+      void
+      vmult(dealii::Vector<double>       &dst,
+            const dealii::Vector<double> &src) const;
+
+    private:
+      const SparseLU                              &factors;
+      const dealii::SparseMatrix<double>          &matrix;
+      std::vector<dealii::types::global_dof_index> patch;
+      dealii::SparsityPattern                      block_pattern;
+      dealii::SparseMatrix<double>                 block;
+      SparseLU                                     block_factors;
+      mutable dealii::Vector<double>               residual;
+      mutable dealii::Vector<double>               block_residual;
+      mutable dealii::Vector<double>               block_correction;
     };
   } // namespace solid
 } // namespace surfin
