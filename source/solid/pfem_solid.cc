@@ -749,8 +749,10 @@ namespace surfin
             dealii::TimerOutput::Scope timer(computing_timer, "solve");
             bool                       solved = false;
             // The factors corrected on the patch around the cells remeshed
-            // since they were computed; a patch of more than a quarter of
-            // the unknowns costs about as much as factorising anew.
+            // since they were computed. The patch block is factorised in
+            // every Newton iteration, so a large patch (a guard: more than a
+            // quarter of the unknowns; on the 32x32 block at most 12 %) is
+            // not corrected but factorised with the whole tangent.
             const auto patch =
               tangent_lu_valid ? factorisation_patch()
                                : std::vector<dealii::types::global_dof_index>();
