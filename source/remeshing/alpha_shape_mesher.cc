@@ -14,8 +14,12 @@
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 namespace surfin
@@ -28,11 +32,11 @@ namespace surfin
       using VertexBase = CGAL::Triangulation_vertex_base_with_info_2<
         unsigned int /* point index */,
         Kernel>;
-      // Each face stores its nesting level inside the constraints (see
-      // below); unvisited faces hold no_level.
-      constexpr unsigned int no_level = static_cast<unsigned int>(-1);
-      using FaceBase = CGAL::Triangulation_face_base_with_info_2<
-        unsigned int,
+      // Each face stores the winding number of the constraints around it
+      // (see below); unvisited faces hold no_winding.
+      constexpr int no_winding = std::numeric_limits<int>::min();
+      using FaceBase           = CGAL::Triangulation_face_base_with_info_2<
+        int,
         Kernel,
         CGAL::Constrained_triangulation_face_base_2<Kernel>>;
       using Tds = CGAL::Triangulation_data_structure_2<VertexBase, FaceBase>;
@@ -43,6 +47,68 @@ namespace surfin
         Kernel,
         Tds,
         CGAL::No_constraint_intersection_requiring_constructions_tag>;
+
+      CGAL::Orientation
+      orientation(const Point2 &a, const Point2 &b, const Point2 &c)
+      {
+        return CGAL::orientation(Kernel::Point_2(a[0], a[1]),
+                                 Kernel::Point_2(b[0], b[1]),
+                                 Kernel::Point_2(c[0], c[1]));
+      }
+
+      /**
+       * For each segment whether its interior crosses the interior of
+       * another one in a single point that is no end point (what the CDT
+       * would need a new vertex for), by the exact orientation predicate.
+       * Quadratic, with a bounding-box test first: only called when the CDT
+       * found a crossing.
+       */
+      std::vector<bool>
+      crossing_segments(const std::vector<Point2>                      &X,
+                        const std::vector<std::array<unsigned int, 2>> &edges)
+      {
+        std::vector<bool> crossing(edges.size(), false);
+        for (std::size_t i = 0; i < edges.size(); ++i)
+          for (std::size_t j = i + 1; j < edges.size(); ++j)
+            {
+              const Point2 &a = X[edges[i][0]], &b = X[edges[i][1]];
+              const Point2 &c = X[edges[j][0]], &d = X[edges[j][1]];
+              bool          apart = false;
+              for (unsigned int k = 0; k < 2; ++k)
+                apart = apart || std::max(a[k], b[k]) < std::min(c[k], d[k]) ||
+                        std::max(c[k], d[k]) < std::min(a[k], b[k]);
+              if (apart)
+                continue;
+              const auto abc = orientation(a, b, c), abd = orientation(a, b, d);
+              const auto cda = orientation(c, d, a), cdb = orientation(c, d, b);
+              if (abc != CGAL::COLLINEAR && abd != CGAL::COLLINEAR &&
+                  abc != abd && cda != CGAL::COLLINEAR &&
+                  cdb != CGAL::COLLINEAR && cda != cdb)
+                crossing[i] = crossing[j] = true;
+            }
+        return crossing;
+      }
+
+      /// Winding number of the oriented segments @p edges around @p x
+      /// (counter-clockwise turns count positive).
+      int
+      winding_number(const std::vector<Point2>                      &X,
+                     const std::vector<std::array<unsigned int, 2>> &edges,
+                     const Point2                                   &x)
+      {
+        int winding = 0;
+        for (const auto &edge : edges)
+          {
+            const Point2 &a = X[edge[0]], &b = X[edge[1]];
+            if (a[1] <= x[1] && b[1] > x[1] &&
+                orientation(a, b, x) == CGAL::LEFT_TURN)
+              ++winding;
+            else if (b[1] <= x[1] && a[1] > x[1] &&
+                     orientation(a, b, x) == CGAL::RIGHT_TURN)
+              --winding;
+          }
+        return winding;
+      }
     } // namespace
 
 
@@ -115,36 +181,62 @@ namespace surfin
       for (unsigned int i = 0; i < X.size(); ++i)
         points.emplace_back(Kernel::Point_2(X[i][0], X[i][1]), i);
 
-      CDT cdt;
-      cdt.insert(points.begin(), points.end());
-
-      // CGAL keeps one vertex for coinciding points, so the others would
-      // silently drop out of the mesh.
+      CDT                             cdt;
       std::vector<CDT::Vertex_handle> vertex(X.size());
-      for (const auto v : cdt.finite_vertex_handles())
-        vertex[v->info()] = v;
-      for (unsigned int i = 0; i < X.size(); ++i)
-        AssertThrow(vertex[i] != CDT::Vertex_handle(),
-                    dealii::ExcMessage("Point " + std::to_string(i) +
-                                       " coincides with another point of "
-                                       "the cloud."));
+      const auto                      insert_points = [&]() {
+        cdt.clear();
+        cdt.insert(points.begin(), points.end());
+        // CGAL keeps one vertex for coinciding points, so the others would
+        // silently drop out of the mesh.
+        std::fill(vertex.begin(), vertex.end(), CDT::Vertex_handle());
+        for (const auto v : cdt.finite_vertex_handles())
+          vertex[v->info()] = v;
+        for (unsigned int i = 0; i < X.size(); ++i)
+          AssertThrow(vertex[i] != CDT::Vertex_handle(),
+                      dealii::ExcMessage("Point " + std::to_string(i) +
+                                         " coincides with another point of "
+                                                              "the cloud."));
+      };
+      insert_points();
 
-      for (const auto &edge : constrained_edges)
+      const bool enclosed_only = region == MeshRegion::inside_constraints;
+      // Whether the constrained edges cross, and then which faces lie
+      // inside by their winding number instead of by the flood fill.
+      bool        constraints_cross = false;
+      std::size_t e                 = 0;
+      try
         {
-          AssertIndexRange(edge[0], X.size());
-          AssertIndexRange(edge[1], X.size());
-          Assert(edge[0] != edge[1],
-                 dealii::ExcMessage("A constrained edge needs two points."));
-          try
+          for (; e < constrained_edges.size(); ++e)
             {
+              const auto &edge = constrained_edges[e];
+              AssertIndexRange(edge[0], X.size());
+              AssertIndexRange(edge[1], X.size());
+              Assert(edge[0] != edge[1],
+                     dealii::ExcMessage(
+                       "A constrained edge needs two points."));
               cdt.insert_constraint(vertex[edge[0]], vertex[edge[1]]);
             }
-          catch (const CDT::Intersection_of_constraints_exception &)
-            {
-              throw std::runtime_error(
-                "The constrained edge " + std::to_string(edge[0]) + " - " +
-                std::to_string(edge[1]) + " crosses another constrained edge.");
-            }
+        }
+      catch (const CDT::Intersection_of_constraints_exception &)
+        {
+          if (!enclosed_only)
+            throw std::runtime_error("The constrained edge " +
+                                     std::to_string(constrained_edges[e][0]) +
+                                     " - " +
+                                     std::to_string(constrained_edges[e][1]) +
+                                     " crosses another constrained edge.");
+          // A previous boundary that crosses itself: parts of the body that
+          // the step moved into each other (the two sides of a hole that
+          // closes). The crossing edges separate nothing any more; the
+          // others are kept.
+          constraints_cross = true;
+          const std::vector<bool> crossing =
+            crossing_segments(X, constrained_edges);
+          insert_points();
+          for (e = 0; e < constrained_edges.size(); ++e)
+            if (!crossing[e])
+              cdt.insert_constraint(vertex[constrained_edges[e][0]],
+                                    vertex[constrained_edges[e][1]]);
         }
 
       // l_char of the alpha test: the constant one, or l_char^loc of (2.55).
@@ -155,24 +247,39 @@ namespace surfin
           return parameters.l_char;
         };
 
-      // With a previous boundary, the faces it encloses: nesting level by a
-      // flood fill from the outside that counts the constrained edges
-      // crossed; odd levels are inside the previous body.
-      const bool enclosed_only = region == MeshRegion::inside_constraints;
-      if (enclosed_only)
+      // With a previous boundary, the faces it encloses: those around which
+      // it winds at least once (its loops are oriented with the body on
+      // their left). Where no constraints cross, a flood fill from the
+      // outside finds the winding numbers: crossing the constraint u -> v
+      // from its left to its right lowers the winding number by one. A hole
+      // whose sides the step moved through each other at once, so that its
+      // loop turned round without crossing itself, winds twice: the
+      // overlap of the two sides is material. Where constraints cross, the
+      // winding number of each face's centroid.
+      if (enclosed_only && !constraints_cross)
         {
+          // Net number of constraints u -> v minus v -> u.
+          std::unordered_map<std::uint64_t, int> directed;
+          const auto key = [](const unsigned int u, const unsigned int v) {
+            return (static_cast<std::uint64_t>(u) << 32) | v;
+          };
+          for (const auto &edge : constrained_edges)
+            {
+              ++directed[key(edge[0], edge[1])];
+              --directed[key(edge[1], edge[0])];
+            }
           for (const auto face : cdt.all_face_handles())
-            face->info() = no_level;
-          std::vector<std::pair<CDT::Face_handle, unsigned int>> seeds = {
+            face->info() = no_winding;
+          std::vector<std::pair<CDT::Face_handle, int>> seeds = {
             {cdt.infinite_face(), 0}};
           while (!seeds.empty())
             {
-              const auto [seed, seed_level] = seeds.back();
+              const auto [seed, winding] = seeds.back();
               seeds.pop_back();
-              if (seed->info() != no_level)
+              if (seed->info() != no_winding)
                 continue;
               std::vector<CDT::Face_handle> front = {seed};
-              seed->info()                        = seed_level;
+              seed->info()                        = winding;
               while (!front.empty())
                 {
                   const CDT::Face_handle face = front.back();
@@ -180,30 +287,48 @@ namespace surfin
                   for (int i = 0; i < 3; ++i)
                     {
                       const CDT::Face_handle neighbour = face->neighbor(i);
-                      if (neighbour->info() != no_level)
+                      if (neighbour->info() != no_winding)
                         continue;
-                      if (cdt.is_constrained(CDT::Edge(face, i)))
-                        seeds.emplace_back(neighbour, seed_level + 1);
-                      else
+                      if (!cdt.is_constrained(CDT::Edge(face, i)))
                         {
-                          neighbour->info() = seed_level;
+                          neighbour->info() = winding;
                           front.push_back(neighbour);
+                          continue;
                         }
+                      // The face lies to the left of u -> v, the edge
+                      // opposite its vertex i.
+                      const auto found =
+                        directed.find(key(face->vertex(cdt.ccw(i))->info(),
+                                          face->vertex(cdt.cw(i))->info()));
+                      // A part of a constraint that CGAL split at a point
+                      // on it: its direction is unknown, count it as a
+                      // crossing into or out of the body.
+                      const int step = found != directed.end() ? found->second
+                                       : winding >= 1          ? 1
+                                                               : -1;
+                      seeds.emplace_back(neighbour, winding - step);
                     }
                 }
             }
         }
+      else if (enclosed_only)
+        for (const auto face : cdt.finite_face_handles())
+          face->info() = winding_number(X,
+                                        constrained_edges,
+                                        (X[face->vertex(0)->info()] +
+                                         X[face->vertex(1)->info()] +
+                                         X[face->vertex(2)->info()]) /
+                                          3.);
 
       // The alpha test (2.53), written as the condition to keep T.
       Mesh mesh;
       for (const auto face : cdt.finite_face_handles())
         {
-          if (enclosed_only &&
-              (face->info() == no_level || face->info() % 2 == 0))
-            continue;
           const std::array<unsigned int, 3> cell = {{face->vertex(0)->info(),
                                                      face->vertex(1)->info(),
                                                      face->vertex(2)->info()}};
+          if (enclosed_only && face->info() < 1)
+            continue;
           if (circumradius(X[cell[0]], X[cell[1]], X[cell[2]]) <=
               parameters.alpha * characteristic_length(cell))
             mesh.cells.push_back(cell);

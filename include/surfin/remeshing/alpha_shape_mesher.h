@@ -51,19 +51,29 @@ namespace surfin
      * in local mode, the mean of @p d_avg over the corners of T (d_avg
      * computed on the previous mesh, see average_neighbour_distance()).
      * With MeshRegion::inside_constraints the constrained edges are the
-     * boundary of the previous body and only triangles enclosed by them (an
-     * odd number of them crossed on the way from the outside) are
-     * candidates: a body does not grow into the space around it (contact and
-     * bonding between bodies will come with their own rules). The result is canonical (see
-     * canonicalize()) and has its boundary extracted.
+     * boundary of the previous body, its loops oriented with the body on
+     * their left (as Mesh::boundary_edges), and only triangles around which
+     * they wind at least once are candidates: a body does not grow into the
+     * space around it (contact and bonding between bodies will come with
+     * their own rules). The result is canonical (see canonicalize()) and has
+     * its boundary extracted.
+     *
+     * A step can move parts of the previous body into each other, typically
+     * the two sides of a hole that the alpha test opened and the
+     * deformation closes again, and no smaller step avoids it for long.
+     * Where that turns a hole's loop round (winding number 2 inside), or
+     * makes constrained edges cross (then left out of the CDT, and the
+     * winding number taken at each triangle's centroid), the overlap
+     * becomes material: the hole closes.
      *
      * @p d_avg is only used in local mode, where it needs one entry per
      * point (points new since the previous mesh need a value too: with
      * d_avg = 0 they shrink l_char of their triangles); in constant mode it
      * may be empty. Throws a dealii::ExcMessage if
      * two points coincide (CGAL would keep only one of them) and
-     * std::runtime_error if two constrained edges cross (a constrained edge
-     * that runs through a point is split there).
+     * std::runtime_error if two constrained edges cross with
+     * MeshRegion::convex_hull (a constrained edge that runs through a point
+     * is split there).
      */
     Mesh
     generate_alpha_shape_mesh(
