@@ -2,6 +2,7 @@
 
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
+#include <surfin/base/interrupt.h>
 
 #include <filesystem>
 #include <fstream>
@@ -200,6 +201,11 @@ namespace surfin
       {
         std::cerr << name << ": " << error.what() << std::endl;
         return 1;
+      }
+    catch (const base::Interrupted &interrupted)
+      {
+        std::cerr << name << ": " << interrupted.what() << std::endl;
+        return 128 + interrupted.signal;
       }
     catch (const dealii::ExceptionBase &exception)
       {

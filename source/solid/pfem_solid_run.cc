@@ -1,4 +1,6 @@
 #include <surfin/base/application.h>
+#include <surfin/base/binary_io.h>
+#include <surfin/base/interrupt.h>
 #include <surfin/solid/pfem_solid.h>
 
 #include <chrono>
@@ -8,7 +10,6 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
-#include <type_traits>
 
 namespace surfin
 {
@@ -16,6 +17,9 @@ namespace surfin
   {
     namespace
     {
+      using base::read_binary;
+      using base::write_binary;
+
       const std::string csv_header =
         "step,time,load_factor,reaction_force_y,monitor_uy,newton_iterations,"
         "dt,n_elements,n_changed_elements,n_rollbacks,n_points,"
@@ -29,72 +33,6 @@ namespace surfin
         out << s / 3600 << ':' << std::setw(2) << std::setfill('0')
             << (s / 60) % 60 << ':' << std::setw(2) << s % 60;
         return out.str();
-      }
-
-      // Binary restart I/O of plain data, so that a resumed run continues
-      // bit for bit.
-      template <typename T>
-      void
-      write_binary(std::ostream &out, const T &value)
-      {
-        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
-        out.write(reinterpret_cast<const char *>(&value), sizeof(T));
-      }
-
-      template <typename T>
-      void
-      write_binary(std::ostream &out, const std::vector<T> &values)
-      {
-        static_assert(std::is_trivially_copyable<T>::value, "plain data only");
-        write_binary(out, static_cast<std::uint64_t>(values.size()));
-        out.write(reinterpret_cast<const char *>(values.data()),
-                  values.size() * sizeof(T));
-      }
-
-      void
-      write_binary(std::ostream &out, const std::string &text)
-      {
-        write_binary(out, std::vector<char>(text.begin(), text.end()));
-      }
-
-      void
-      write_binary(std::ostream &out, const dealii::Vector<double> &values)
-      {
-        write_binary(out, std::vector<double>(values.begin(), values.end()));
-      }
-
-      template <typename T>
-      void
-      read_binary(std::istream &in, T &value)
-      {
-        in.read(reinterpret_cast<char *>(&value), sizeof(T));
-      }
-
-      template <typename T>
-      void
-      read_binary(std::istream &in, std::vector<T> &values)
-      {
-        std::uint64_t size = 0;
-        read_binary(in, size);
-        values.resize(size);
-        in.read(reinterpret_cast<char *>(values.data()), size * sizeof(T));
-      }
-
-      void
-      read_binary(std::istream &in, std::string &text)
-      {
-        std::vector<char> chars;
-        read_binary(in, chars);
-        text.assign(chars.begin(), chars.end());
-      }
-
-      void
-      read_binary(std::istream &in, dealii::Vector<double> &values)
-      {
-        std::vector<double> data;
-        read_binary(in, data);
-        values.reinit(data.size());
-        std::copy(data.begin(), data.end(), values.begin());
       }
 
       using Records = std::vector<std::pair<double, std::string>>;
@@ -124,8 +62,9 @@ namespace surfin
       }
 
       // Bumped whenever the layout of the state changes (0002: plastic
-      // history per quadrature point).
-      constexpr std::uint64_t restart_magic = 0x73757266696e0002ull;
+      // history per quadrature point; 0003: the solver history after the
+      // state).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0003ull;
     } // namespace
 
 
@@ -138,7 +77,6 @@ namespace surfin
       if (parameters.resume)
         {
           read_restart();
-          setup_system();
           std::cout << "Resuming at t = " << state->time << " (step "
                     << state->step << ")" << std::endl;
         }
@@ -155,8 +93,8 @@ namespace surfin
                 << element_type_name(parameters.element)
                 << (parameters.remesh ? " PFEM" : " FEM") << ", "
                 << state->cloud.size() << " points, "
-                << state->mesh.cells.size() << " elements, "
-                << n_dofs << " unknowns" << std::endl;
+                << state->mesh.cells.size() << " elements, " << n_dofs
+                << " unknowns" << std::endl;
 
       const auto   wall_start = std::chrono::steady_clock::now();
       const double start_time = state->time;
@@ -164,14 +102,45 @@ namespace surfin
       const double eps        = 1e-12 * end;
       State        good       = *state;
       RunSummary   summary;
-
       unsigned int steps_done = 0;
+      // The summary of the state reached, written to summary.json.
+      const auto summarise = [&](const std::string &stop_reason) {
+        summary.final_time           = state->time;
+        summary.final_reaction_force = state->reaction_force;
+        summary.final_monitor_uy     = state->monitor_uy;
+        summary.n_steps              = state->step;
+        summary.n_rollbacks          = state->n_rollbacks;
+        summary.n_newton_iterations  = state->n_newton;
+        summary.completed            = state->time >= end - eps;
+        summary.stop_reason          = stop_reason;
+        summary.steps_this_run       = steps_done;
+        summary.loop_wall_time =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                        wall_start)
+            .count();
+        write_summary(summary);
+      };
+
+      // SIGINT and SIGTERM stop the run between steps.
+      const base::InterruptHandler interrupt_handler;
       while (state->time < end - eps)
         {
+          if (const int signal = base::InterruptHandler::received())
+            {
+              write_restart(true);
+              summarise(base::signal_name(signal));
+              std::ostringstream message;
+              message << "stopped by " << base::signal_name(signal)
+                      << " after step " << state->step
+                      << " (t = " << state->time << "); the restart file and "
+                      << "summary.json are in " << parameters.output_directory
+                      << ", resume with --set \"restart/resume=true\"";
+              throw base::Interrupted(signal, message.str());
+            }
           if (parameters.stop_after_steps > 0 &&
               steps_done == parameters.stop_after_steps)
             {
-              write_restart();
+              write_restart(true);
               std::cout << "Stopping after " << steps_done
                         << " steps as asked; resume with restart/resume = "
                            "true"
@@ -222,8 +191,11 @@ namespace surfin
                     write_vtu(s.output_index);
                   if (s.output_index % parameters.restart_every == 0)
                     {
-                      write_restart();
-                      // A run resumed from this file has no solver history.
+                      // Without the solver history, which the run then
+                      // forgets too: the refreshed factors pay for
+                      // themselves (doc/benchmarks.md), and the file stays
+                      // small.
+                      write_restart(false);
                       forget_solver_history();
                     }
                 }
@@ -273,14 +245,7 @@ namespace surfin
                         << " with dt = " << state->dt << std::endl;
               if (state->dt < parameters.minimum_time_step)
                 {
-                  summary.final_time           = state->time;
-                  summary.final_reaction_force = state->reaction_force;
-                  summary.final_monitor_uy     = state->monitor_uy;
-                  summary.n_steps              = state->step;
-                  summary.n_rollbacks          = state->n_rollbacks;
-                  summary.n_newton_iterations  = state->n_newton;
-                  summary.completed            = false;
-                  write_summary(summary);
+                  summarise("time step below the minimum");
                   throw std::runtime_error(
                     "the time step fell below the minimum time step " +
                     std::to_string(parameters.minimum_time_step) +
@@ -292,18 +257,8 @@ namespace surfin
             }
         }
 
-      summary.final_time           = state->time;
-      summary.final_reaction_force = state->reaction_force;
-      summary.final_monitor_uy     = state->monitor_uy;
-      summary.n_steps              = state->step;
-      summary.n_rollbacks          = state->n_rollbacks;
-      summary.n_newton_iterations  = state->n_newton;
-      summary.completed            = state->time >= end - eps;
-      summary.steps_this_run       = steps_done;
-      summary.loop_wall_time       = std::chrono::duration<double>(
-                                 std::chrono::steady_clock::now() - wall_start)
-                                 .count();
-      write_summary(summary);
+      summarise(state->time >= end - eps ? "end time reached"
+                                         : "stop after steps");
 
       std::cout << std::setprecision(10)
                 << "final time = " << summary.final_time
@@ -340,6 +295,7 @@ namespace surfin
           << "\",\n"
           << "  \"completed\": " << (summary.completed ? "true" : "false")
           << ",\n"
+          << "  \"stop_reason\": \"" << summary.stop_reason << "\",\n"
           << "  \"final_time\": " << summary.final_time << ",\n"
           << "  \"final_reaction_force_y\": " << summary.final_reaction_force
           << ",\n"
@@ -403,7 +359,7 @@ namespace surfin
 
 
     void
-    PFEMSolid::write_restart() const
+    PFEMSolid::write_restart(const bool with_solver_history) const
     {
       // Written to a temporary file and renamed, so that an interrupted
       // write never destroys the previous restart file.
@@ -413,6 +369,20 @@ namespace surfin
         write_binary(out, restart_magic);
         visit_state(*state,
                     [&](const auto &field) { write_binary(out, field); });
+        // The solver history: the rates of the last step, the points
+        // remeshed since the factorisation and the factorised matrix.
+        write_binary(out, static_cast<std::uint8_t>(with_solver_history));
+        if (with_solver_history)
+          {
+            write_binary(out, quadratic_rate);
+            write_binary(
+              out,
+              std::vector<std::uint8_t>(remeshed_since_factorisation.begin(),
+                                        remeshed_since_factorisation.end()));
+            write_binary(out, static_cast<std::uint8_t>(tangent_lu_valid));
+            if (tangent_lu_valid)
+              tangent_lu.write(out);
+          }
         if (!out)
           throw std::runtime_error("cannot write the restart file " + file);
       }
@@ -429,11 +399,31 @@ namespace surfin
       read_binary(in, magic);
       if (!in || magic != restart_magic)
         throw std::runtime_error("the file " + file +
-                                 " is not a surfin restart file");
+                                 " is not a surfin restart file of this "
+                                 "version");
       state = std::make_unique<State>();
       visit_state(*state, [&](auto &field) { read_binary(in, field); });
+      std::uint8_t with_solver_history = 0;
+      read_binary(in, with_solver_history);
       if (!in)
         throw std::runtime_error("the restart file " + file + " is truncated");
+
+      setup_system();
+      if (with_solver_history)
+        {
+          std::vector<std::uint8_t> marks;
+          std::uint8_t              lu_valid = 0;
+          read_binary(in, quadratic_rate);
+          read_binary(in, marks);
+          read_binary(in, lu_valid);
+          remeshed_since_factorisation.assign(marks.begin(), marks.end());
+          if (lu_valid)
+            tangent_lu.read(in);
+          tangent_lu_valid = lu_valid;
+          if (!in)
+            throw std::runtime_error("the restart file " + file +
+                                     " is truncated");
+        }
     }
   } // namespace solid
 } // namespace surfin

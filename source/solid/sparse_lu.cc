@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
+#include <surfin/base/binary_io.h>
 #include <surfin/solid/sparse_lu.h>
 
 #include <algorithm>
@@ -89,7 +90,14 @@ namespace surfin
           row_start[row + 1] = k;
         }
       value.resize(k);
+      analyse_arrays();
+    }
 
+
+    void
+    SparseLU::analyse_arrays()
+    {
+      const long n = static_cast<long>(row_start.size()) - 1;
       control.resize(UMFPACK_CONTROL);
       umfpack_dl_defaults(control.data());
       control[UMFPACK_IRSTEP] = 0;
@@ -125,10 +133,17 @@ namespace surfin
     {
       if (!same_pattern(matrix))
         analyse(matrix);
-      free_numeric();
       std::size_t k = 0;
       for (const auto &entry : matrix)
         value[sorted_position[k++]] = entry.value();
+      factorize_arrays();
+    }
+
+
+    void
+    SparseLU::factorize_arrays()
+    {
+      free_numeric();
       const long status = umfpack_dl_numeric(row_start.data(),
                                              column.data(),
                                              value.data(),
@@ -145,6 +160,35 @@ namespace surfin
               : "UMFPACK's factorisation failed (status " +
                   std::to_string(status) + ")");
         }
+    }
+
+
+    void
+    SparseLU::write(std::ostream &out) const
+    {
+      Assert(numeric != nullptr, dealii::ExcMessage("Nothing factorised."));
+      base::write_binary(out, row_start);
+      base::write_binary(out, column);
+      base::write_binary(out, sorted_position);
+      base::write_binary(out, value);
+      base::write_binary(out, pattern_columns);
+    }
+
+
+    void
+    SparseLU::read(std::istream &in)
+    {
+      free_numeric();
+      free_symbolic();
+      base::read_binary(in, row_start);
+      base::read_binary(in, column);
+      base::read_binary(in, sorted_position);
+      base::read_binary(in, value);
+      base::read_binary(in, pattern_columns);
+      if (!in || row_start.empty() || column.size() != value.size())
+        throw std::runtime_error("the stored LU factorisation is truncated");
+      analyse_arrays();
+      factorize_arrays();
     }
 
 

@@ -50,7 +50,9 @@ namespace surfin
    * The whole life of an application: parse the command line, declare the
    * parameters (@p declare), print them for --print-parameters, read and
    * validate the file, then @p run. Errors are reported in one clear message
-   * on stderr with a non-zero exit code. Returns the exit code for main().
+   * on stderr with a non-zero exit code (1; 2 for bad usage; 128 + the
+   * signal for a run stopped by base::Interrupted). Returns the exit code
+   * for main().
    */
   int
   run_application(

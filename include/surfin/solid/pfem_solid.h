@@ -83,6 +83,9 @@ namespace surfin
       unsigned int n_rollbacks          = 0;
       unsigned int n_newton_iterations  = 0;
       bool         completed            = false;
+      /// "end time reached", "stop after steps", "time step below the
+      /// minimum", or the signal that stopped the run ("SIGTERM").
+      std::string stop_reason;
       /// Steps and wall time of the time loop of this invocation.
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
@@ -339,8 +342,17 @@ namespace surfin
       monitor_displacement() const;
       void
       write_vtu(const unsigned int index);
+      /**
+       * The state in restart.bin; with @p with_solver_history also what the
+       * linear solves carry over from earlier steps (reused LU factors, as
+       * the matrix they factorise, and convergence rates), for a run that
+       * stops between restart files (a signal, "stop after steps") and must
+       * go on when resumed as if it had not stopped.
+       */
       void
-      write_restart() const;
+      write_restart(const bool with_solver_history) const;
+      /// The state (and solver history) of restart.bin, and the system on
+      /// its mesh.
       void
       read_restart();
       void

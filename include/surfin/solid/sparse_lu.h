@@ -5,6 +5,8 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <istream>
+#include <ostream>
 #include <vector>
 
 namespace surfin
@@ -46,12 +48,34 @@ namespace surfin
       vmult(dealii::Vector<double>       &dst,
             const dealii::Vector<double> &src) const;
 
+      /**
+       * Write the matrix of the last factorisation as UMFPACK took it (the
+       * sorted CSR arrays and the pattern they came from), so that read()
+       * can compute the same factors again: a restart file that keeps the
+       * solver history of a run.
+       */
+      void
+      write(std::ostream &out) const;
+
+      /// Read what write() wrote and factorise it: the factors are bit for
+      /// bit those of the written object, the analysis seeing the pattern
+      /// only.
+      void
+      read(std::istream &in);
+
     private:
       /// Whether the index arrays describe the pattern of @p matrix.
       bool
       same_pattern(const dealii::SparseMatrix<double> &matrix) const;
+      /// The index arrays of the pattern of @p matrix, then analyse_arrays().
       void
       analyse(const dealii::SparseMatrix<double> &matrix);
+      /// UMFPACK's symbolic analysis of the index arrays.
+      void
+      analyse_arrays();
+      /// UMFPACK's numeric factorisation of the arrays.
+      void
+      factorize_arrays();
       void
       free_numeric();
       void

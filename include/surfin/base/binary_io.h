@@ -1,0 +1,87 @@
+// Binary I/O of plain data for restart files: what is written is read back
+// bit for bit, so that a resumed run continues as the uninterrupted one.
+#pragma once
+
+#include <deal.II/lac/vector.h>
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace surfin
+{
+  namespace base
+  {
+    template <typename T>
+    void
+    write_binary(std::ostream &out, const T &value)
+    {
+      static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+      out.write(reinterpret_cast<const char *>(&value), sizeof(T));
+    }
+
+    /// The size, then the entries.
+    template <typename T>
+    void
+    write_binary(std::ostream &out, const std::vector<T> &values)
+    {
+      static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+      write_binary(out, static_cast<std::uint64_t>(values.size()));
+      out.write(reinterpret_cast<const char *>(values.data()),
+                values.size() * sizeof(T));
+    }
+
+    inline void
+    write_binary(std::ostream &out, const std::string &text)
+    {
+      write_binary(out, std::vector<char>(text.begin(), text.end()));
+    }
+
+    inline void
+    write_binary(std::ostream &out, const dealii::Vector<double> &values)
+    {
+      write_binary(out, std::vector<double>(values.begin(), values.end()));
+    }
+
+    template <typename T>
+    void
+    read_binary(std::istream &in, T &value)
+    {
+      static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+      in.read(reinterpret_cast<char *>(&value), sizeof(T));
+    }
+
+    template <typename T>
+    void
+    read_binary(std::istream &in, std::vector<T> &values)
+    {
+      static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+      std::uint64_t size = 0;
+      read_binary(in, size);
+      if (!in)
+        return;
+      values.resize(size);
+      in.read(reinterpret_cast<char *>(values.data()), size * sizeof(T));
+    }
+
+    inline void
+    read_binary(std::istream &in, std::string &text)
+    {
+      std::vector<char> chars;
+      read_binary(in, chars);
+      text.assign(chars.begin(), chars.end());
+    }
+
+    inline void
+    read_binary(std::istream &in, dealii::Vector<double> &values)
+    {
+      std::vector<double> data;
+      read_binary(in, data);
+      values.reinit(data.size());
+      std::copy(data.begin(), data.end(), values.begin());
+    }
+  } // namespace base
+} // namespace surfin

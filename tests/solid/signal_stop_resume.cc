@@ -1,0 +1,148 @@
+// A run stopped by SIGTERM finishes the step it is in, writes its restart
+// file (with the solver history: the reused LU factors and rates) and
+// summary.json with "completed": false and the signal as the reason, says
+// in one line how to resume, and exits with 128 + 15 = 143, as a shell
+// reports a process ended by SIGTERM. Resumed, it gives bit for bit the
+// history.csv and final restart file of an uninterrupted run.
+//
+// The run is the highly constrained block, 16 x 32, P1P1 PFEM (200 steps,
+// through the holes that open and close at the indenter corner), in a child
+// process; the parent sends SIGTERM once the child has written 50 steps,
+// so the step at which it stops depends on timing. Restart files are
+// written every 100 output steps only, so that the stop falls between them
+// and the reused LU factors matter. "stop after steps" at a step between
+// restart files (the same stop without a signal) is checked the same way.
+#include "solid_test_tools.h"
+
+#include <sys/types.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+#include <unistd.h>
+
+namespace
+{
+  const std::vector<std::string> common = {"--set",
+                                           "geometry/rows=16",
+                                           "--set",
+                                           "geometry/columns=32",
+                                           "--set",
+                                           "remeshing/l_char=0.05",
+                                           "--set",
+                                           "restart/every=100",
+                                           "--set",
+                                           "output/vtu every=0",
+                                           "--set",
+                                           "output/print timing=false"};
+
+  std::vector<std::string>
+  arguments(const std::string &directory, std::vector<std::string> extra = {})
+  {
+    std::vector<std::string> all = {test_tools::scene_file(
+                                      "highly_constrained_block"),
+                                    "--output",
+                                    directory};
+    all.insert(all.end(), common.begin(), common.end());
+    all.insert(all.end(), extra.begin(), extra.end());
+    return all;
+  }
+
+  std::size_t
+  lines(const std::string &file)
+  {
+    const std::string text = test_tools::file_content(file);
+    return std::count(text.begin(), text.end(), '\n');
+  }
+
+  void
+  compare(const std::string &name,
+          const std::string &uninterrupted,
+          const std::string &resumed)
+  {
+    const std::string a =
+      test_tools::file_content(uninterrupted + "/history.csv");
+    const std::string b = test_tools::file_content(resumed + "/history.csv");
+    const std::string ra =
+      test_tools::file_content(uninterrupted + "/restart.bin");
+    const std::string rb = test_tools::file_content(resumed + "/restart.bin");
+    std::cout << name << ": history.csv identical to the uninterrupted run: "
+              << (!a.empty() && a == b ? "yes" : "no")
+              << "; final restart files identical: "
+              << (!ra.empty() && ra == rb ? "yes" : "no") << std::endl;
+  }
+} // namespace
+
+int
+main()
+{
+  // Nothing of an earlier run of this test may be mistaken for progress.
+  for (const std::string directory :
+       {"uninterrupted", "interrupted", "stopped"})
+    std::filesystem::remove_all(directory);
+  std::string log;
+  test_tools::run_application(arguments("uninterrupted"), &log);
+
+  const pid_t child = fork();
+  if (child == 0)
+    {
+      // The line that says how to resume goes to stderr.
+      if (!std::freopen("interrupted-stderr.txt", "w", stderr))
+        _exit(1);
+      std::string child_log;
+      const int   code =
+        test_tools::run_application(arguments("interrupted"), &child_log);
+      _exit(code);
+    }
+  // Header and 50 steps written: the time loop is running.
+  const auto start = std::chrono::steady_clock::now();
+  while (lines("interrupted/history.csv") < 51 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  std::cout << "exit status "
+            << (WIFEXITED(status) ? std::to_string(WEXITSTATUS(status))
+                                  : "none (killed by the signal)")
+            << std::endl;
+  const std::string summary =
+    test_tools::file_content("interrupted/summary.json");
+  const auto has = [&](const std::string &text) {
+    return summary.find(text) != std::string::npos ? "yes" : "no";
+  };
+  std::cout << "summary: not completed " << has("\"completed\": false")
+            << ", stop reason SIGTERM " << has("\"stop_reason\": \"SIGTERM\"")
+            << std::endl;
+  const std::string message =
+    test_tools::file_content("interrupted-stderr.txt");
+  std::cout << "one line on stderr that says how to resume: "
+            << (std::count(message.begin(), message.end(), '\n') == 1 &&
+                    message.find("stopped by SIGTERM") != std::string::npos &&
+                    message.find("restart/resume=true") != std::string::npos
+                  ? "yes"
+                  : "no")
+            << std::endl;
+  const std::size_t steps_before = lines("interrupted/history.csv") - 1;
+  std::cout << "stopped before the end: " << (steps_before < 200 ? "yes" : "no")
+            << std::endl;
+
+  const int resumed = test_tools::run_application(
+    arguments("interrupted", {"--set", "restart/resume=true"}), &log);
+  std::cout << "resumed run exit status " << resumed << std::endl;
+  compare("stopped by SIGTERM", "uninterrupted", "interrupted");
+
+  // Stopped after 37 steps as asked (no restart file is due there).
+  test_tools::run_application(arguments("stopped",
+                                        {"--set", "time/stop after steps=37"}),
+                              &log);
+  test_tools::run_application(arguments("stopped",
+                                        {"--set", "restart/resume=true"}),
+                              &log);
+  compare("stopped after 37 steps", "uninterrupted", "stopped");
+  return 0;
+}
