@@ -1,5 +1,7 @@
 // J2 plasticity (4.50)-(4.65) under isochoric plane-strain extension
-// F = diag(l, 1/l, 1), driven in 400 steps to ln l = 0.5, against the
+// F = diag(l, 1/l, 1), driven in 400 steps to ln l = 0.5 along
+// ln l = 0.5 (step / 400)^2, so that the first steps (up to the yield strain
+// ln l = sqrt(3) s0 / (6 mu) = 2.9e-4, steps 1-9) are elastic, against the
 // closed-form solution of J2 flow with logarithmic elasticity and linear
 // hardening (e.g. de Souza Neto, Peric, Owen, "Computational methods for
 // plasticity", 2008, ch. 14: with the exponential map the return is radial
@@ -13,7 +15,10 @@
 // a relative tolerance of 3 eps_e, plastic strains with 2e-3 (plastic flow at
 // constant volume is exact with the exponential map, whatever the elastic
 // law).
-// Also checked after every plastic step: det F_p = 1 and Phi = 0.
+// Also checked after every plastic step: det F_p = 1 and Phi = 0 to
+// 1e-12 mu (the return map stops where its residual, Phi / mu among them,
+// is below 1e-13 or at its round-off floor; in the first small plastic
+// steps after yield |Phi| reaches 2e-13 mu = 2e-10 s0).
 #include <surfin/materials/j2_plasticity.h>
 
 #include <cmath>
@@ -43,11 +48,12 @@ main()
       const unsigned int n_steps = 400;
       double worst_stress = 0, worst_strain = 0, worst_det = 0, worst_phi = 0,
              worst_elastic   = 0;
-      unsigned int n_plastic = 0;
+      unsigned int n_plastic = 0, n_elastic_checked = 0;
       for (unsigned int step = 1; step <= n_steps; ++step)
         {
-          const double ln_l = 0.5 * step / n_steps;
-          const double l    = std::exp(ln_l);
+          const double ln_l =
+            0.5 * static_cast<double>(step * step) / (n_steps * n_steps);
+          const double l = std::exp(ln_l);
           Tensor<2, 3> F;
           F[0][0] = l, F[1][1] = 1 / l, F[2][2] = 1;
           PlasticState updated;
@@ -62,10 +68,13 @@ main()
           const double sigma_cf =
             eps_p_cf > 0 ? (s0 + H * eps_p_cf) / std::sqrt(3.0) : 2 * mu * ln_l;
           if (eps_p_cf == 0)
-            worst_elastic =
-              std::max(worst_elastic,
-                       std::max(std::abs(sigma[0][0] / sigma_cf - 1),
-                                std::abs(-sigma[1][1] / sigma_cf - 1)));
+            {
+              ++n_elastic_checked;
+              worst_elastic =
+                std::max(worst_elastic,
+                         std::max(std::abs(sigma[0][0] / sigma_cf - 1),
+                                  std::abs(-sigma[1][1] / sigma_cf - 1)));
+            }
           else if (eps_p_cf > 1e-3)
             {
               worst_stress =
@@ -82,10 +91,9 @@ main()
               worst_det =
                 std::max(worst_det, std::abs(determinant(state.F_p) - 1));
               worst_phi = std::max(worst_phi,
-                                   std::abs(law.yield_function(F, state)) /
-                                     hardening.yield_stress(state.eps_p));
+                                   std::abs(law.yield_function(F, state)) / mu);
             }
-          if (step % 100 == 0)
+          if (step % 100 == 0 || step == 9 || step == 10)
             std::cout << "  ln l = " << ln_l
                       << ": eps_p = " << std::setprecision(4) << state.eps_p
                       << " (closed form " << eps_p_cf
@@ -93,6 +101,7 @@ main()
                       << sigma_cf << ")" << std::setprecision(6) << std::endl;
         }
       std::cout << "  plastic steps: " << n_plastic << std::endl
+                << "  elastic steps checked: " << n_elastic_checked << std::endl
                 << "  elastic stress within 2e-3 of 2 mu ln l: "
                 << (worst_elastic < 2e-3 ? "yes" : "no") << std::endl
                 << "  plastic stress within 3 eps_e of the closed form: "
@@ -101,7 +110,7 @@ main()
                 << (worst_strain < 2e-3 ? "yes" : "no") << std::endl
                 << "  |det F_p - 1| < 1e-12 after every step: "
                 << (worst_det < 1e-12 ? "yes" : "no") << std::endl
-                << "  |Phi| / sigma_y < 1e-10 after every plastic step: "
-                << (worst_phi < 1e-10 ? "yes" : "no") << std::endl;
+                << "  |Phi| / mu < 1e-12 after every plastic step: "
+                << (worst_phi < 1e-12 ? "yes" : "no") << std::endl;
     }
 }

@@ -158,6 +158,19 @@ namespace
     std::cout << name << ": " << n
               << " dofs, tangent = finite difference to 1e-6 relative: "
               << (max_error <= 1e-6 * max_entry ? "yes" : "no") << std::endl;
+    if (plastic)
+      {
+        // The return map acted at every quadrature point: eps_p grew beyond
+        // the history's 0.05 (else the check above saw the elastic tangent).
+        std::vector<QuadratureHistory> updated(3);
+        kernel.updated_history(geometry, history.cbegin(), d, updated.begin());
+        unsigned int n_flowing = 0;
+        for (const auto &point : updated)
+          n_flowing += point.plastic.eps_p > 0.05 + 1e-6 ? 1 : 0;
+        std::cout << name
+                  << ": quadrature points in plastic flow: " << n_flowing
+                  << " of 3" << std::endl;
+      }
 
     // Stress free: no history, no displacement, phi = 1, no loads.
     settings.inertia    = false;

@@ -23,9 +23,12 @@ namespace test_tools
            "/../../parameter_files/asperity_shearing/" + name + ".prm";
   }
 
-  /// Run a scene with overrides, progress output swallowed.
+  /// Run a scene with overrides, progress output swallowed; the final
+  /// point cloud into @p final_cloud if given.
   inline surfin::solid::RunSummary
-  run_scene(const std::string &scene, const std::vector<std::string> &overrides)
+  run_scene(const std::string              &scene,
+            const std::vector<std::string> &overrides,
+            surfin::remeshing::PointCloud  *final_cloud = nullptr)
   {
     dealii::ParameterHandler prm;
     surfin::solid::PFEMSolid::declare_parameters(prm);
@@ -42,6 +45,8 @@ namespace test_tools
         surfin::solid::PFEMSolid solid(prm);
         const auto               summary = solid.run();
         std::cout.rdbuf(old_buffer);
+        if (final_cloud)
+          *final_cloud = solid.point_cloud();
         return summary;
       }
     catch (...)

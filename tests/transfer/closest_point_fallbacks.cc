@@ -13,6 +13,7 @@
 // have the boundary sliver (0,0), (1,-0.01), (2,0) in their Delaunay
 // triangulation: its circumcircle (radius ~50) lies above the other points.
 
+#include <surfin/remeshing/point_cloud.h>
 #include <surfin/transfer/state_transfer.h>
 
 #include <iostream>
@@ -82,14 +83,17 @@ main()
       const QuadratureStates old = old_states(
         {{0., 0.}, {2., 0.}, {1., -0.01}, {0., -1.}, {1., -1.}, {2., -1.}});
 
-      // r_in / r_circum = 2 (2A)^2 / (a b c (a + b + c)) of the sliver.
-      const double side       = std::hypot(1., 0.01);
-      const double twice_area = 2. * 0.01;
-      std::cout << "sliver radius ratio < 0.005: "
-                << yes_no(2. * twice_area * twice_area /
-                            (2. * side * side * (2. + 2. * side)) <
-                          0.005)
-                << std::endl;
+      // The premise: the sliver's r_in / r_circum (from the remeshing
+      // module's own inradius and circumradius) lies below the default
+      // threshold (2.58) of the transfer.
+      const double sliver_ratio =
+        surfin::remeshing::inradius({0., 0.}, {1., -0.01}, {2., 0.}) /
+        surfin::remeshing::circumradius({0., 0.}, {1., -0.01}, {2., 0.});
+      const double default_threshold =
+        TransferParameters().radius_ratio_threshold;
+      std::cout << "sliver r_in / r_circum = " << sliver_ratio
+                << ", below the default threshold " << default_threshold << ": "
+                << yes_no(sliver_ratio < default_threshold) << std::endl;
 
       // In the sliver (closest: (0,0)), outside the hull on two sides, and
       // inside a well-shaped triangle.
