@@ -699,12 +699,23 @@ namespace surfin
                                     : 0.0;
           if (parameters.verbose_newton)
             {
+              // The reduction against the first residual as a power of ten:
+              // a number that a comparison of logs sees, where the norms
+              // themselves fall below its absolute tolerance.
               std::ostringstream line;
-              line << "    newton " << std::setw(2) << iteration
-                   << std::scientific << std::setprecision(3)
-                   << "  |r_u| = " << norms[0];
+              const auto         print = [&](const char        *name,
+                                     const unsigned int block) {
+                line << "  |r_" << name << "| = " << std::scientific
+                     << std::setprecision(3) << norms[block];
+                if (iteration > 0 && reference[block] > 0 && norms[block] > 0)
+                  line << " (10^" << std::fixed << std::setprecision(2)
+                       << std::log10(norms[block] / reference[block])
+                       << " of the first)";
+              };
+              line << "    newton " << std::setw(2) << iteration;
+              print("u", 0);
               if (parameters.element == ElementType::p1p1)
-                line << "  |r_phi| = " << norms[1];
+                print("phi", 1);
               std::cout << line.str() << std::endl;
             }
           if (iteration > 0 && dirichlet_gap <= 1e-12)
