@@ -202,12 +202,10 @@ namespace surfin
         "1",
         Patterns::Integer(1),
         "Write the restart file every this many output steps (and when the "
-        "run stops after 'time/stop after steps'). A run resumed from a file "
-        "of this schedule repeats the uninterrupted run bit for bit. One "
-        "resumed from the file of 'stop after steps' between two scheduled "
-        "ones refreshes the reused LU factors where it resumes and so agrees "
-        "with it to round-off only (history.csv of a 16x16 block resumed "
-        "after step 5 of 12: identical to 12 digits).");
+        "run stops after 'time/stop after steps' or on SIGINT/SIGTERM). A "
+        "run resumed from any of them repeats the uninterrupted run bit for "
+        "bit: the scheduled files are written where the run forgets its "
+        "reused LU factors anyway, the others hold them.");
       prm.leave_subsection();
     }
 
