@@ -37,10 +37,6 @@ namespace
                                   std::to_string(n_steps - n_first),
                                 "restart/resume=true"}));
 
-    const std::string a =
-      test_tools::file_content(scene + "-uninterrupted/history.csv");
-    const std::string b =
-      test_tools::file_content(scene + "-interrupted/history.csv");
     const auto changed = test_tools::history_column(scene + "-uninterrupted",
                                                     "n_changed_elements");
     const auto inserted =
@@ -55,14 +51,16 @@ namespace
               << (changes > 0 ? "yes" : "no") << std::endl;
     std::cout << "  points inserted after the interruption: "
               << (insertions_after > 0 ? "yes" : "no") << std::endl;
-    std::cout << "  history.csv identical: " << (a == b ? "yes" : "no")
+    const auto same = [&](const std::string &file) {
+      return test_tools::same_file_content(scene + "-uninterrupted/" + file,
+                                           scene + "-interrupted/" + file)
+               ? "yes"
+               : "no";
+    };
+    std::cout << "  history.csv identical: " << same("history.csv")
               << std::endl;
-    const std::string ra =
-      test_tools::file_content(scene + "-uninterrupted/restart.bin");
-    const std::string rb =
-      test_tools::file_content(scene + "-interrupted/restart.bin");
     std::cout << "  final restart files (all state) identical: "
-              << (!ra.empty() && ra == rb ? "yes" : "no") << std::endl;
+              << same("restart.bin") << std::endl;
   }
 } // namespace
 

@@ -64,16 +64,17 @@ namespace
           const std::string &uninterrupted,
           const std::string &resumed)
   {
-    const std::string a =
-      test_tools::file_content(uninterrupted + "/history.csv");
-    const std::string b = test_tools::file_content(resumed + "/history.csv");
-    const std::string ra =
-      test_tools::file_content(uninterrupted + "/restart.bin");
-    const std::string rb = test_tools::file_content(resumed + "/restart.bin");
     std::cout << name << ": history.csv identical to the uninterrupted run: "
-              << (!a.empty() && a == b ? "yes" : "no")
+              << (test_tools::same_file_content(uninterrupted + "/history.csv",
+                                                resumed + "/history.csv")
+                    ? "yes"
+                    : "no")
               << "; final restart files identical: "
-              << (!ra.empty() && ra == rb ? "yes" : "no") << std::endl;
+              << (test_tools::same_file_content(uninterrupted + "/restart.bin",
+                                                resumed + "/restart.bin")
+                    ? "yes"
+                    : "no")
+              << std::endl;
   }
 } // namespace
 

@@ -221,4 +221,13 @@ namespace test_tools
     s << in.rdbuf();
     return s.str();
   }
+
+  /// Whether both files exist, are not empty and hold the same bytes (the
+  /// results of a resumed run against those of an uninterrupted one).
+  inline bool
+  same_file_content(const std::string &a, const std::string &b)
+  {
+    const std::string content = file_content(a);
+    return !content.empty() && content == file_content(b);
+  }
 } // namespace test_tools
