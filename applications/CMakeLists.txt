@@ -1,1 +1,2 @@
 add_subdirectory(asperity_shearing)
+add_subdirectory(wear_runover)

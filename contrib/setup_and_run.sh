@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command (a) of README: install what is missing, build, run the main job
-# (both rubber-block benchmarks of thesis section 4.1.3 and the elastoplastic Cook's membrane of
-# section 4.5.1) and plot the results.
+# (both rubber-block benchmarks of thesis section 4.1.3, the elastoplastic Cook's membrane of
+# section 4.5.1, and the wear runover of section 3.4.1 on the flat tool and, shortened to its first
+# passover, on the 0 deg sinusoid) and plot the results.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/contrib/install_dependencies.sh"
@@ -15,5 +16,12 @@ for scene in highly_constrained_block moderately_constrained_block cooks_membran
     echo "===       its output up to there is in output/$scene"
   fi
   /usr/bin/python3 contrib/plotting/plot_history.py "output/$scene"
+done
+for scene in flat_tool_2d sinusoid_0deg_2d; do
+  echo "=== wear_runover $scene ==="
+  extra=()
+  [ "$scene" = sinusoid_0deg_2d ] && extra=(--set "wear/max passovers=1")
+  ./build/bin/wear_runover "parameter_files/wear_runover/$scene.prm" --output "output/$scene" "${extra[@]}"
+  /usr/bin/python3 contrib/plotting/plot_wear.py "output/$scene"
 done
 echo "Results: output/<scene>/ (solution.pvd for ParaView, history.csv, history.png, summary.json)"

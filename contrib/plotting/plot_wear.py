@@ -1,0 +1,57 @@
+#!/usr/bin/env python3
+"""Plot a wear_runover output folder: wear_history.png (mu_x, mu_res, m and the
+largest wear depth against cycles) and wear_depth.png (the tool's wear depth
+after the last passover, against x in 2d, as a map over x and z in 3d).
+
+Usage: /usr/bin/python3 contrib/plotting/plot_wear.py OUTPUT_DIR
+"""
+import csv
+import glob
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
+
+
+def main(folder):
+    history = read_csv(os.path.join(folder, "wear_history.csv"))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    a.plot(history["cycles"], history["mu_x"], "o-", label="mu_x")
+    a.plot(history["cycles"], history["mu_res"], "s--", label="mu_res")
+    a.plot(history["cycles"], history["m"], "^:", label="m")
+    a.set_xlabel("cycles")
+    a.set_ylabel("effective friction")
+    a.legend()
+    b.plot(history["cycles"], [1e3 * d for d in history["max_wear_depth"]], "o-")
+    b.set_xlabel("cycles")
+    b.set_ylabel("largest wear depth (um)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "wear_history.png"), dpi=120)
+
+    tools = sorted(glob.glob(os.path.join(folder, "tool-*.csv")))
+    tool = read_csv(tools[-1])
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    if "z" in tool:
+        im = ax.tricontourf(tool["x"], tool["z"], [1e3 * w for w in tool["wear_depth"]], 30)
+        fig.colorbar(im, ax=ax, label="wear depth (um)")
+        ax.set_ylabel("z (mm)")
+    else:
+        ax.plot(tool["x"], [1e3 * w for w in tool["wear_depth"]])
+        ax.set_ylabel("wear depth (um)")
+    ax.set_xlabel("x (mm)")
+    ax.set_title(os.path.basename(tools[-1]))
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "wear_depth.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,151 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <string>
+#include <vector>
+
+namespace surfin
+{
+  namespace wear
+  {
+    /**
+     * The microstructure of the tool and the cut-out it defines (thesis
+     * 3.2, 3.4.1). x is the sliding direction, y the tool normal (the sheet
+     * lies above the tool), z the lateral direction.
+     */
+    struct ToolSurfaceParameters
+    {
+      /// "sinusoid" or "flat".
+      std::string shape = "sinusoid";
+      /// lambda_0 of the grooves (mm).
+      double wavelength = 0.2;
+      /// Amplitude of the grooves (mm): h = A cos(2 pi (x cos a + z sin a)
+      /// / lambda_0).
+      double amplitude = 0.01;
+      /// Sliding angle alpha between x and the wave vector (degrees).
+      double sliding_angle = 0.0;
+      /// Width of the 3d cut-out where the surface is z-invariant (0 deg and
+      /// the flat tool), in mm.
+      double invariant_width = 0.02;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      /// Throws InputError for an angle outside [0, 90], a 2d run with
+      /// an angle other than 0, or non-positive lengths.
+      void
+      parse_parameters(dealii::ParameterHandler &prm, const int dim);
+
+      /// Periodic length lambda of the cut-out in sliding direction x.
+      double
+      period_x() const;
+      /// Lateral periodic length lambda_lat (z).
+      double
+      period_z() const;
+    };
+
+    /**
+     * A rigid tool surface y = h(xi), xi = x in 2d and xi = (x, z) in 3d,
+     * over the tool of length 3 lambda (x in [0, 3 lambda]) and exactly
+     * periodic in z: the initial structure h_0 (analytical) lowered by the
+     * accumulated wear depth w(xi), which lives on a grid of nodes (spacing
+     * about @p grid_spacing, periodic in z) and is interpolated C1-smoothly
+     * by cubic Hermite polynomials with central-difference slopes
+     * (Catmull-Rom; a tensor product in 3d), so that normals are continuous
+     * and exact for the interpolated surface.
+     *
+     * Worn volume is deposited on the grid with linear (bilinear) weights
+     * that sum to one, and the depth of a node is its volume over its
+     * projected area, so the volume removed from the tool is exactly the
+     * sum of what the contact points deposited. The depth is measured
+     * vertically: lowering h by w removes that volume.
+     */
+    template <int dim>
+    class ToolSurface
+    {
+    public:
+      using SurfacePoint = dealii::Point<dim - 1>;
+
+      ToolSurface(const ToolSurfaceParameters &parameters,
+                  const double                 grid_spacing);
+
+      double
+      height(const SurfacePoint &xi) const;
+      dealii::Tensor<1, dim - 1>
+      gradient(const SurfacePoint &xi) const;
+      dealii::Tensor<2, dim - 1>
+      hessian(const SurfacePoint &xi) const;
+
+      /// The largest initial height (the sheet starts on it).
+      double
+      top() const;
+
+      /// The surface point xi of a point @p x of space (drops y).
+      static SurfacePoint
+      surface_coordinates(const dealii::Point<dim> &x);
+
+      /// The point (xi, h(xi)) in space.
+      dealii::Point<dim>
+      point(const SurfacePoint &xi) const;
+
+      /// Number of wear grid nodes; their coordinates and projected areas.
+      unsigned int
+      n_grid_nodes() const
+      {
+        return wear_depth_values.size();
+      }
+      SurfacePoint
+      grid_node(const unsigned int i) const;
+      double
+      grid_node_area(const unsigned int i) const;
+
+      /// Adds @p volume at @p xi to @p nodal_volume (size n_grid_nodes()).
+      void
+      deposit(const SurfacePoint  &xi,
+              const double         volume,
+              std::vector<double> &nodal_volume) const;
+
+      /// The accumulated wear depth of every grid node.
+      const std::vector<double> &
+      wear_depth() const
+      {
+        return wear_depth_values;
+      }
+      /// Adds @p increment (depth per node) to the wear depth.
+      void
+      add_wear(const std::vector<double> &increment);
+      /// Replaces the wear depth (restart).
+      void
+      set_wear(const std::vector<double> &depth);
+
+      /// Sum of depth x area over the grid: the total worn volume.
+      double
+      worn_volume() const;
+
+      const ToolSurfaceParameters &
+      parameters() const
+      {
+        return prm;
+      }
+
+    private:
+      ToolSurfaceParameters prm;
+      double                length;
+      unsigned int          n_x, n_z;
+      double                h_x, h_z;
+      std::vector<double>   wear_depth_values;
+
+      double
+      initial_height(const SurfacePoint &xi, const unsigned int derivative,
+                     const unsigned int a = 0, const unsigned int b = 0) const;
+
+      /// Interpolated wear and its derivatives: order 0 value, 1 the
+      /// gradient component a, 2 the hessian component (a, b).
+      double
+      interpolated_wear(const SurfacePoint &xi, const unsigned int order,
+                        const unsigned int a = 0, const unsigned int b = 0) const;
+    };
+  } // namespace wear
+} // namespace surfin

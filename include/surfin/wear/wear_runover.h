@@ -1,0 +1,272 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <surfin/materials/friction_law.h>
+#include <surfin/materials/solid_material.h>
+#include <surfin/solid/fbar_element.h>
+#include <surfin/wear/rigid_surface_contact.h>
+#include <surfin/wear/tool_surface.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace surfin
+{
+  namespace wear
+  {
+    /// The Archard laws of (3.10): dissipation-based with K, or
+    /// pressure-based with K~ = mu K.
+    enum class ArchardLaw
+    {
+      dissipation,
+      pressure
+    };
+
+    struct WearRunoverParameters
+    {
+      ToolSurfaceParameters tool;
+
+      // sheet
+      double element_size           = 0.01;
+      double contact_element_factor = 0.8;
+      double top_element_factor     = 3.0;
+      double height_factor          = 0.75;
+      materials::SolidMaterialParameters material;
+
+      // contact
+      materials::FrictionLaw friction;
+      double                 penalty_factor      = 10.0;
+      double                 penetration_tolerance = 1e-3;
+      unsigned int           max_uzawa_iterations = 10;
+      unsigned int           contact_points        = 3;
+
+      // load
+      double       contact_pressure     = 250.0;
+      double       closing_displacement = 2e-4;
+      unsigned int load_increments      = 4;
+      double       drag_velocity        = 0.01;
+      double       drag_periods         = 2.0;
+      double       drag_increment       = 0.5;
+      double       average_from         = 1.0;
+      double       average_to           = 2.0;
+
+      // wear
+      ArchardLaw   archard_law          = ArchardLaw::dissipation;
+      double       wear_coefficient     = 1e-9;
+      double       maximum_depth_ratio  = 0.02;
+      double       target_cycles        = 300000.0;
+      unsigned int max_passovers        = 1000;
+      double       grid_spacing_factor  = 0.5;
+
+      // solver
+      unsigned int max_newton_iterations = 25;
+      double       force_tolerance       = 1e-10;
+      unsigned int max_cutbacks          = 6;
+
+      // output
+      std::string  output_directory = "output/wear_runover";
+      unsigned int sheet_vtu_every  = 0;
+      bool         resume           = false;
+      unsigned int stop_after_passovers = 0;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm, const int dim);
+    };
+
+    /// The effective friction and wear of one passover.
+    struct PassoverResult
+    {
+      unsigned int passover       = 0;
+      double       cycles_before  = 0.0;
+      double       upscaling      = 0.0;
+      double       mu_x           = 0.0;
+      double       mu_z           = 0.0;
+      double       mu_res         = 0.0;
+      double       alpha_res      = 0.0;
+      double       friction_factor = 0.0;
+      /// Largest depth one cycle of this passover wears, and the largest
+      /// accumulated depth after its geometry update.
+      double max_depth_per_cycle = 0.0;
+      double max_wear_depth      = 0.0;
+      /// Worn volume of one cycle: summed over the contact contributions,
+      /// and as deposited on the tool's grid (equal up to round-off).
+      double volume_per_cycle       = 0.0;
+      double grid_volume_per_cycle  = 0.0;
+      /// Sum over the increments of F_T . s and F_N |s|: F_T the reaction
+      /// of the dragged top, F_N the normal force, s the mean slip of the
+      /// contact surface in the increment.
+      double drag_work        = 0.0;
+      double normal_sliding   = 0.0;
+      /// Mean over the averaging window of F_x from the top's reaction
+      /// (instead of the contact tractions).
+      double mu_x_reaction = 0.0;
+      unsigned int increments = 0, newton_iterations = 0, cutbacks = 0;
+      /// Largest penetration of an accepted increment (mm).
+      double max_penetration = 0.0;
+    };
+
+    /**
+     * The wear runover of thesis chapter 3: a periodic cut-out of the
+     * sheet (lambda x 0.75 lambda, x lambda_lat in 3d; Q1 F-bar,
+     * finite-strain J2) pressed on a rigid microstructured tool by F_ext
+     * and dragged over it by two periods; the effective friction from the
+     * reaction forces (3.18), (3.22); Archard wear on the tool (3.10),
+     * (3.33) accumulated over the passover, upscaled by M (3.34) and applied
+     * to the tool (3.3); passovers repeat until the target cycle count.
+     *
+     * One passover, in the order of section 3.3:
+     *  1. close the contact with a small downward displacement of the top,
+     *  2. apply F_ext on the master unknown that carries the top's u_y,
+     *  3. drag the top in x at constant velocity, with cut-back of the
+     *     increment where Newton fails.
+     * Each increment: Newton with the exact tangent, inside Uzawa
+     * iterations of the contact multipliers until the penetration is below
+     * its tolerance.
+     */
+    template <int dim>
+    class WearRunover
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      explicit WearRunover(dealii::ParameterHandler &prm);
+
+      /// Passovers until the target cycle count; returns their results.
+      std::vector<PassoverResult>
+      run();
+
+      const ToolSurface<dim> &
+      tool() const
+      {
+        return *tool_surface;
+      }
+
+      /// The sheet's number of cells and unknowns.
+      unsigned int
+      n_cells() const
+      {
+        return triangulation.n_active_cells();
+      }
+      unsigned int
+      n_dofs() const
+      {
+        return dof_handler.n_dofs();
+      }
+
+      /// Largest difference between the displacements of paired periodic
+      /// unknowns in the last solution (zero up to round-off).
+      double
+      periodicity_mismatch() const;
+
+    private:
+      WearRunoverParameters parameters;
+      dealii::ParameterHandler &prm;
+
+      std::unique_ptr<ToolSurface<dim>>         tool_surface;
+      std::unique_ptr<materials::SolidMaterial> material;
+      std::unique_ptr<solid::FBarElement<dim>>  element;
+      std::unique_ptr<RigidSurfaceContact<dim>> contact;
+
+      dealii::Triangulation<dim> triangulation;
+      dealii::FESystem<dim>      fe;
+      dealii::DoFHandler<dim>    dof_handler;
+
+      /// Periodicity and the tie of the top's u_y to the master (to
+      /// distribute a solution), and the same with the top's u_x (and, while
+      /// the contact is closed, the master) fixed for the Newton updates.
+      dealii::AffineConstraints<double> solution_constraints;
+      dealii::AffineConstraints<double> update_constraints;
+      dealii::types::global_dof_index   master_dof = 0;
+      std::vector<dealii::types::global_dof_index> top_x_dofs;
+      std::vector<bool>                            is_x_dof;
+      std::vector<std::pair<dealii::types::global_dof_index,
+                            dealii::types::global_dof_index>>
+        periodic_pairs;
+
+      dealii::SparsityPattern      sparsity_pattern;
+      dealii::SparseMatrix<double> system_matrix;
+
+      /// The contact points: Gauss points of the sheet's bottom faces.
+      struct ContactFace
+      {
+        std::vector<dealii::types::global_dof_index> dofs;
+        /// shape[q][i]: value of shape function i (its component) at q.
+        std::vector<std::vector<double>> shape;
+        std::vector<dealii::Point<dim>>  reference_points;
+        std::vector<double>              JxW;
+      };
+      std::vector<ContactFace> contact_faces;
+      unsigned int             n_contact_points = 0;
+
+      /// The state of the sheet that an accepted increment changes.
+      struct SheetState
+      {
+        dealii::Vector<double>                 solution;
+        std::vector<materials::PlasticState>   plastic;
+        std::vector<ContactPointHistory<dim>>  contact;
+      };
+      SheetState accepted, trial;
+      std::vector<materials::PlasticState>  updated_plastic;
+      std::vector<ContactPointResponse<dim>> responses;
+
+      /// Forces of the last assembly: the contact force on the sheet and
+      /// the reaction on the top's u_x.
+      dealii::Tensor<1, dim> contact_force;
+      double                 top_reaction_x = 0.0;
+
+      double period_x = 0.0, period_z = 0.0, area = 0.0;
+      double applied_force = 0.0;
+      dealii::TimerOutput computing_timer;
+
+      void
+      make_grid();
+      void
+      setup_system();
+      void
+      make_constraints(dealii::AffineConstraints<double> &constraints,
+                       const bool                         for_updates,
+                       const bool                         fix_master) const;
+      void
+      reset_sheet();
+      /// Assembles the residual r = f_int - f_contact - f_ext (condensed
+      /// into @p rhs) and, with @p with_matrix, the tangent.
+      void
+      assemble(const double force, dealii::Vector<double> &rhs,
+               const bool with_matrix);
+      /// Newton (inside Uzawa) for the trial state; false if it fails.
+      bool
+      solve(const double force, const bool fix_master,
+            unsigned int &newton_iterations);
+      PassoverResult
+      run_passover(const unsigned int passover, const double cycles,
+                   std::vector<double> &nodal_volume, std::ostream &csv);
+      void
+      accept_increment(std::vector<double> &nodal_volume, double &volume,
+                       PassoverResult &result);
+      void
+      write_sheet_vtu(const std::string &name) const;
+      void
+      write_tool(const unsigned int passover) const;
+      void
+      write_restart(const unsigned int                 passover,
+                    const double                       cycles,
+                    const std::vector<PassoverResult> &results) const;
+      bool
+      read_restart(unsigned int &passover, double &cycles,
+                   std::vector<PassoverResult> &results);
+    };
+  } // namespace wear
+} // namespace surfin

@@ -1,0 +1,193 @@
+#include <surfin/solid/fbar_element.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace surfin
+{
+  namespace solid
+  {
+    namespace
+    {
+      template <int dim>
+      dealii::Tensor<2, dim>
+      deformation_gradient(const std::vector<dealii::Tensor<2, dim>> &grad_phi,
+                           const dealii::Vector<double>              &u_cell)
+      {
+        dealii::Tensor<2, dim> F = dealii::unit_symmetric_tensor<dim>();
+        for (unsigned int i = 0; i < grad_phi.size(); ++i)
+          F += u_cell[i] * grad_phi[i];
+        return F;
+      }
+
+      template <int dim>
+      dealii::Tensor<2, 3>
+      embed(const dealii::Tensor<2, dim> &F)
+      {
+        dealii::Tensor<2, 3> F3 = dealii::unit_symmetric_tensor<3>();
+        for (unsigned int a = 0; a < dim; ++a)
+          for (unsigned int b = 0; b < dim; ++b)
+            F3[a][b] = F[a][b];
+        return F3;
+      }
+
+      /// The ingredients of F_bar at one quadrature point.
+      template <int dim>
+      struct FBarPoint
+      {
+        dealii::Tensor<2, dim> F, F_inv, F0_inv;
+        double                 beta = 1.0;
+
+        FBarPoint(const FBarCellGradients<dim> &gradients,
+                  const dealii::Vector<double> &u_cell,
+                  const unsigned int            q)
+        {
+          F                         = deformation_gradient(gradients.grad_phi[q], u_cell);
+          const dealii::Tensor<2, dim> F0 =
+            deformation_gradient(gradients.grad_phi_center, u_cell);
+          const double J  = determinant(F);
+          const double J0 = determinant(F0);
+          if (!(J > 0.0) || !(J0 > 0.0))
+            throw std::domain_error("F-bar element: det F <= 0");
+          beta   = std::pow(J0 / J, 1.0 / dim);
+          F_inv  = invert(F);
+          F0_inv = invert(F0);
+        }
+
+        dealii::Tensor<2, 3>
+        F_bar() const
+        {
+          return embed<dim>(beta * F);
+        }
+      };
+    } // namespace
+
+
+    template <int dim>
+    void
+    FBarCellGradients<dim>::fill(const dealii::FEValues<dim> &values,
+                                 const dealii::FEValues<dim> &center)
+    {
+      const auto        &fe     = values.get_fe();
+      const unsigned int n_dofs = fe.n_dofs_per_cell();
+      const unsigned int n_q    = values.n_quadrature_points;
+      grad_phi.resize(n_q, std::vector<dealii::Tensor<2, dim>>(n_dofs));
+      grad_phi_center.resize(n_dofs);
+      JxW.resize(n_q);
+      for (unsigned int i = 0; i < n_dofs; ++i)
+        {
+          const unsigned int c = fe.system_to_component_index(i).first;
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              grad_phi[q][i]    = 0;
+              grad_phi[q][i][c] = values.shape_grad_component(i, q, c);
+            }
+          grad_phi_center[i]    = 0;
+          grad_phi_center[i][c] = center.shape_grad_component(i, 0, c);
+        }
+      for (unsigned int q = 0; q < n_q; ++q)
+        JxW[q] = values.JxW(q);
+    }
+
+
+    template <int dim>
+    FBarElement<dim>::FBarElement(const materials::SolidMaterial &material)
+        : material(material)
+    {}
+
+
+    template <int dim>
+    dealii::Tensor<2, 3>
+    FBarElement<dim>::modified_deformation_gradient(
+      const FBarCellGradients<dim> &gradients,
+      const dealii::Vector<double> &u_cell,
+      const unsigned int            q) const
+    {
+      return FBarPoint<dim>(gradients, u_cell, q).F_bar();
+    }
+
+
+    template <int dim>
+    void
+    FBarElement<dim>::cell_system(
+      const FBarCellGradients<dim>               &gradients,
+      const dealii::Vector<double>               &u_cell,
+      const std::vector<materials::PlasticState> &old,
+      std::vector<materials::PlasticState>       &updated,
+      dealii::Vector<double>                     &residual,
+      dealii::FullMatrix<double>                 *tangent) const
+    {
+      const unsigned int n_dofs = u_cell.size();
+      const double       alpha  = 1.0 / dim;
+      residual.reinit(n_dofs);
+      if (tangent)
+        tangent->reinit(n_dofs, n_dofs);
+      updated.resize(old.size());
+
+      std::vector<dealii::Tensor<2, dim>> dF_bar(n_dofs), A_dF_bar(n_dofs),
+        F_inv_G(n_dofs), F0_inv_G0(n_dofs);
+      std::vector<double> g(n_dofs), P_G(n_dofs);
+
+      for (unsigned int q = 0; q < gradients.JxW.size(); ++q)
+        {
+          const FBarPoint<dim> point(gradients, u_cell, q);
+          dealii::Tensor<2, 3> P3;
+          dealii::Tensor<4, 3> A3;
+          material.stress(point.F_bar(), old[q], P3, tangent ? &A3 : nullptr, &updated[q]);
+
+          dealii::Tensor<2, dim> P;
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              P[a][b] = P3[a][b];
+          const double P_F = scalar_product(P, point.F);
+          const double JxW = gradients.JxW[q];
+
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              const dealii::Tensor<2, dim> &G  = gradients.grad_phi[q][i];
+              const dealii::Tensor<2, dim> &G0 = gradients.grad_phi_center[i];
+              F_inv_G[i]   = point.F_inv * G;
+              F0_inv_G0[i] = point.F0_inv * G0;
+              // g_i = alpha (F0^{-T} : G0_i - F^{-T} : G_i): d(ln beta)/du_i.
+              g[i]      = alpha * (trace(F0_inv_G0[i]) - trace(F_inv_G[i]));
+              dF_bar[i] = point.beta * (G + point.F * g[i]);
+              P_G[i]    = scalar_product(P, G);
+              residual[i] += scalar_product(P, dF_bar[i]) * JxW;
+            }
+          if (!tangent)
+            continue;
+
+          for (unsigned int j = 0; j < n_dofs; ++j)
+            {
+              dealii::Tensor<2, dim> &AdF = A_dF_bar[j];
+              AdF                         = 0;
+              for (unsigned int a = 0; a < dim; ++a)
+                for (unsigned int b = 0; b < dim; ++b)
+                  for (unsigned int c = 0; c < dim; ++c)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      AdF[a][b] += A3[a][b][c][d] * dF_bar[j][c][d];
+            }
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            for (unsigned int j = 0; j < n_dofs; ++j)
+              {
+                // d g_i / du_j = alpha (tr(F^-1 G_j F^-1 G_i)
+                //                       - tr(F0^-1 G0_j F0^-1 G0_i))
+                const double dg_ij =
+                  alpha * (scalar_product(F_inv_G[j], transpose(F_inv_G[i])) -
+                           scalar_product(F0_inv_G0[j], transpose(F0_inv_G0[i])));
+                const double geometric =
+                  point.beta * (g[j] * (P_G[i] + P_F * g[i]) + g[i] * P_G[j] +
+                                P_F * dg_ij);
+                (*tangent)(i, j) +=
+                  (scalar_product(dF_bar[i], A_dF_bar[j]) + geometric) * JxW;
+              }
+        }
+    }
+
+
+    template struct FBarCellGradients<2>;
+    template struct FBarCellGradients<3>;
+    template class FBarElement<2>;
+    template class FBarElement<3>;
+  } // namespace solid
+} // namespace surfin

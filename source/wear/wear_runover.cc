@@ -1,0 +1,1164 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <surfin/base/application.h>
+#include <surfin/base/binary_io.h>
+#include <surfin/base/interrupt.h>
+#include <surfin/base/input_error.h>
+#include <surfin/wear/wear_runover.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <functional>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+namespace surfin
+{
+  namespace wear
+  {
+    namespace
+    {
+      /// A passover stopped by SIGINT/SIGTERM between its increments.
+      struct PassoverInterrupted
+      {
+        int signal;
+      };
+
+
+      /// The step sizes from the contact surface (first) to the top: they
+      /// grow by 20 % per element from @p first to at most @p last and are
+      /// scaled to fill @p length exactly.
+      std::vector<double>
+      graded_steps(const double length, const double first, const double last)
+      {
+        std::vector<double> steps;
+        double              sum = 0.0, size = first;
+        while (sum < length - 0.5 * size)
+          {
+            steps.push_back(size);
+            sum += size;
+            size = std::min(1.2 * size, last);
+          }
+        if (steps.empty())
+          steps.push_back(length);
+        sum = 0.0;
+        for (const double s : steps)
+          sum += s;
+        for (double &s : steps)
+          s *= length / sum;
+        return steps;
+      }
+
+      /// Young's modulus from the bulk and shear moduli.
+      double
+      youngs_modulus(const materials::ElasticModuli &moduli)
+      {
+        const double K = moduli.bulk_modulus, G = moduli.shear_modulus;
+        return 9.0 * K * G / (3.0 * K + G);
+      }
+    } // namespace
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      WearRunoverParameters::declare_parameters(prm);
+    }
+
+
+    template <int dim>
+    WearRunover<dim>::WearRunover(dealii::ParameterHandler &prm)
+        : prm(prm)
+        , fe(dealii::FE_Q<dim>(1), dim)
+        , computing_timer(std::cout,
+                          dealii::TimerOutput::never,
+                          dealii::TimerOutput::wall_times)
+    {
+      parameters.parse_parameters(prm, dim);
+      period_x = parameters.tool.period_x();
+      period_z = parameters.tool.period_z();
+      area     = dim == 3 ? period_x * period_z : period_x;
+      applied_force = parameters.contact_pressure * area;
+
+      tool_surface = std::make_unique<ToolSurface<dim>>(
+        parameters.tool,
+        parameters.grid_spacing_factor * parameters.element_size);
+      material = std::make_unique<materials::SolidMaterial>(parameters.material);
+      element  = std::make_unique<solid::FBarElement<dim>>(*material);
+      const double penalty = parameters.penalty_factor *
+                             youngs_modulus(parameters.material.moduli) /
+                             parameters.element_size;
+      contact = std::make_unique<RigidSurfaceContact<dim>>(*tool_surface,
+                                                           parameters.friction,
+                                                           penalty,
+                                                           penalty);
+      make_grid();
+      setup_system();
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::make_grid()
+    {
+      const double l_e    = parameters.element_size;
+      const double bottom = tool_surface->top();
+      const double height = parameters.height_factor * period_x;
+      std::vector<std::vector<double>> steps(dim);
+      auto uniform = [&](const double length) {
+        const unsigned int n = static_cast<unsigned int>(
+          std::ceil(length / (parameters.contact_element_factor * l_e) - 1e-9));
+        return std::vector<double>(n, length / n);
+      };
+      steps[0] = uniform(period_x);
+      steps[1] = graded_steps(height,
+                              parameters.contact_element_factor * l_e,
+                              parameters.top_element_factor * l_e);
+      dealii::Point<dim> p1, p2;
+      p1[1] = bottom;
+      p2[0] = period_x;
+      p2[1] = bottom + height;
+      if (dim == 3)
+        {
+          steps[2]    = uniform(period_z);
+          p2[dim - 1] = period_z;
+        }
+      // colorize: x = 0 / x = lambda are 0 / 1, bottom / top 2 / 3, z = 0 /
+      // z = lambda_lat 4 / 5.
+      dealii::GridGenerator::subdivided_hyper_rectangle(
+        triangulation, steps, p1, p2, true);
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::make_constraints(
+      dealii::AffineConstraints<double> &constraints,
+      const bool                         for_updates,
+      const bool                         fix_master) const
+    {
+      constraints.clear();
+      std::vector<dealii::GridTools::PeriodicFacePair<
+        typename dealii::DoFHandler<dim>::cell_iterator>>
+        faces;
+      dealii::GridTools::collect_periodic_faces(dof_handler, 0, 1, 0, faces);
+      if (dim == 3)
+        dealii::GridTools::collect_periodic_faces(
+          dof_handler, 4, 5, dim - 1, faces);
+      dealii::DoFTools::make_periodicity_constraints<dim, dim>(faces,
+                                                               constraints);
+      const dealii::FEValuesExtractors::Scalar y(1);
+      const dealii::IndexSet                   top_y =
+        dealii::DoFTools::extract_boundary_dofs(dof_handler,
+                                                fe.component_mask(y),
+                                                {3});
+      for (const auto dof : top_y)
+        if (dof != master_dof && !constraints.is_constrained(dof))
+          {
+            constraints.add_line(dof);
+            constraints.add_entry(dof, master_dof, 1.0);
+          }
+      if (for_updates)
+        {
+          for (const auto dof : top_x_dofs)
+            if (!constraints.is_constrained(dof))
+              constraints.add_line(dof);
+          if (fix_master)
+            constraints.add_line(master_dof);
+        }
+      constraints.close();
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::setup_system()
+    {
+      dof_handler.reinit(triangulation);
+      dof_handler.distribute_dofs(fe);
+
+      const dealii::FEValuesExtractors::Scalar x(0), y(1);
+      const dealii::IndexSet                   top_x =
+        dealii::DoFTools::extract_boundary_dofs(dof_handler,
+                                                fe.component_mask(x),
+                                                {3});
+      top_x_dofs.assign(top_x.begin(), top_x.end());
+      is_x_dof.assign(dof_handler.n_dofs(), false);
+      for (const auto dof :
+           dealii::DoFTools::extract_dofs(dof_handler, fe.component_mask(x)))
+        is_x_dof[dof] = true;
+
+      // The master carrying the top's u_y: the first top u_y that
+      // periodicity leaves free.
+      {
+        dealii::AffineConstraints<double> periodic;
+        std::vector<dealii::GridTools::PeriodicFacePair<
+          typename dealii::DoFHandler<dim>::cell_iterator>>
+          faces;
+        dealii::GridTools::collect_periodic_faces(dof_handler, 0, 1, 0, faces);
+        if (dim == 3)
+          dealii::GridTools::collect_periodic_faces(
+            dof_handler, 4, 5, dim - 1, faces);
+        dealii::DoFTools::make_periodicity_constraints<dim, dim>(faces,
+                                                                 periodic);
+        periodic.close();
+        periodic_pairs.clear();
+        for (const auto &line : periodic.get_lines())
+          if (line.entries.size() == 1 && line.entries[0].second == 1.0)
+            periodic_pairs.emplace_back(line.index, line.entries[0].first);
+        const dealii::IndexSet top_y =
+          dealii::DoFTools::extract_boundary_dofs(dof_handler,
+                                                  fe.component_mask(y),
+                                                  {3});
+        master_dof = dealii::numbers::invalid_dof_index;
+        for (const auto dof : top_y)
+          if (!periodic.is_constrained(dof))
+            {
+              master_dof = dof;
+              break;
+            }
+      }
+      make_constraints(solution_constraints, false, false);
+
+      dealii::AffineConstraints<double> all;
+      make_constraints(all, true, false);
+      dealii::DynamicSparsityPattern dsp(dof_handler.n_dofs());
+      dealii::DoFTools::make_sparsity_pattern(dof_handler, dsp, all, false);
+      sparsity_pattern.copy_from(dsp);
+      system_matrix.reinit(sparsity_pattern);
+
+      // Contact points on the bottom faces.
+      const dealii::QGauss<dim - 1>  face_quadrature(parameters.contact_points);
+      dealii::FEFaceValues<dim>      face_values(fe,
+                                            face_quadrature,
+                                            dealii::update_values |
+                                              dealii::update_quadrature_points |
+                                              dealii::update_JxW_values);
+      contact_faces.clear();
+      n_contact_points = 0;
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 2)
+            {
+              face_values.reinit(cell, f);
+              ContactFace face;
+              face.dofs.resize(fe.n_dofs_per_cell());
+              cell->get_dof_indices(face.dofs);
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                {
+                  std::vector<double> values(fe.n_dofs_per_cell());
+                  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                    values[i] = face_values.shape_value(i, q);
+                  face.shape.push_back(values);
+                  face.reference_points.push_back(face_values.quadrature_point(q));
+                  face.JxW.push_back(face_values.JxW(q));
+                }
+              n_contact_points += face_quadrature.size();
+              contact_faces.push_back(face);
+            }
+      responses.resize(n_contact_points);
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::reset_sheet()
+    {
+      const unsigned int n_q = dealii::Utilities::pow(2, dim);
+      accepted.solution.reinit(dof_handler.n_dofs());
+      accepted.plastic.assign(triangulation.n_active_cells() * n_q,
+                              materials::PlasticState());
+      accepted.contact.clear();
+      for (const auto &face : contact_faces)
+        for (const auto &X : face.reference_points)
+          {
+            ContactPointHistory<dim> history;
+            history.position = X;
+            accepted.contact.push_back(history);
+          }
+      trial           = accepted;
+      updated_plastic = accepted.plastic;
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::assemble(const double            force,
+                               dealii::Vector<double> &rhs,
+                               const bool              with_matrix)
+    {
+      dealii::TimerOutput::Scope timer(computing_timer, "assembly");
+      const dealii::QGauss<dim> quadrature(2);
+      const dealii::QGauss<dim> center(1);
+      dealii::FEValues<dim>     fe_values(fe,
+                                      quadrature,
+                                      dealii::update_gradients |
+                                        dealii::update_JxW_values);
+      dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
+      const unsigned int    n_dofs = fe.n_dofs_per_cell();
+      const unsigned int    n_q    = quadrature.size();
+
+      solid::FBarCellGradients<dim> gradients;
+      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
+      dealii::Vector<double>                       u_cell(n_dofs), r_cell(n_dofs);
+      dealii::FullMatrix<double>                   K_cell(n_dofs, n_dofs);
+      std::vector<materials::PlasticState>         old(n_q), updated(n_q);
+
+      if (with_matrix)
+        system_matrix = 0;
+      rhs.reinit(dof_handler.n_dofs());
+      dealii::Vector<double> full_residual(dof_handler.n_dofs());
+
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          center_values.reinit(cell);
+          gradients.fill(fe_values, center_values);
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            u_cell[i] = trial.solution[dofs[i]];
+          const unsigned int first = cell->active_cell_index() * n_q;
+          for (unsigned int q = 0; q < n_q; ++q)
+            old[q] = accepted.plastic[first + q];
+          element->cell_system(gradients,
+                               u_cell,
+                               old,
+                               updated,
+                               r_cell,
+                               with_matrix ? &K_cell : nullptr);
+          for (unsigned int q = 0; q < n_q; ++q)
+            updated_plastic[first + q] = updated[q];
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            full_residual[dofs[i]] += r_cell[i];
+          if (with_matrix)
+            update_constraints.distribute_local_to_global(
+              K_cell, r_cell, dofs, system_matrix, rhs);
+          else
+            update_constraints.distribute_local_to_global(r_cell, dofs, rhs);
+        }
+
+      contact_force = 0;
+      unsigned int point = 0;
+      for (const auto &face : contact_faces)
+        {
+          const unsigned int n = face.dofs.size();
+          r_cell.reinit(n);
+          K_cell.reinit(n, n);
+          for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
+            {
+              dealii::Point<dim> x = face.reference_points[q];
+              for (unsigned int i = 0; i < n; ++i)
+                x[fe.system_to_component_index(i).first] +=
+                  face.shape[q][i] * trial.solution[face.dofs[i]];
+              ContactPointHistory<dim> history = accepted.contact[point];
+              history.multiplier = trial.contact[point].multiplier;
+              const ContactPointResponse<dim> response =
+                contact->evaluate(x, history);
+              responses[point] = response;
+              if (!response.active)
+                continue;
+              contact_force += response.traction * face.JxW[q];
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  r_cell[i] -=
+                    face.shape[q][i] * response.traction[ci] * face.JxW[q];
+                  if (with_matrix)
+                    for (unsigned int j = 0; j < n; ++j)
+                      {
+                        const unsigned int cj =
+                          fe.system_to_component_index(j).first;
+                        K_cell(i, j) -= face.shape[q][i] * face.shape[q][j] *
+                                        response.traction_derivative[ci][cj] *
+                                        face.JxW[q];
+                      }
+                }
+            }
+          for (unsigned int i = 0; i < n; ++i)
+            full_residual[face.dofs[i]] += r_cell[i];
+          if (with_matrix)
+            update_constraints.distribute_local_to_global(
+              K_cell, r_cell, face.dofs, system_matrix, rhs);
+          else
+            update_constraints.distribute_local_to_global(r_cell, face.dofs, rhs);
+        }
+
+      // F_ext presses down on the master: r = ... - f_ext = ... + force.
+      if (!update_constraints.is_constrained(master_dof))
+        rhs[master_dof] += force;
+      full_residual[master_dof] += force;
+
+      top_reaction_x = 0.0;
+      for (const auto dof : top_x_dofs)
+        top_reaction_x += full_residual[dof];
+    }
+
+
+    template <int dim>
+    bool
+    WearRunover<dim>::solve(const double  force,
+                            const bool    fix_master,
+                            unsigned int &newton_iterations)
+    {
+      make_constraints(update_constraints, true, fix_master);
+      const double           tolerance = parameters.force_tolerance * applied_force;
+      dealii::Vector<double> rhs, update(dof_handler.n_dofs());
+      const double           max_penetration =
+        parameters.penetration_tolerance * parameters.element_size;
+      const unsigned int max_halvings = 5;
+      try
+        {
+          for (unsigned int uzawa = 0; uzawa < parameters.max_uzawa_iterations;
+               ++uzawa)
+            {
+              bool converged = false;
+              assemble(force, rhs, true);
+              double norm = rhs.l2_norm();
+              for (unsigned int it = 0; std::isfinite(norm); ++it)
+                {
+                  if (norm <= tolerance)
+                    {
+                      converged = true;
+                      break;
+                    }
+                  if (it == parameters.max_newton_iterations)
+                    break;
+                  {
+                    dealii::TimerOutput::Scope timer(computing_timer, "solve");
+                    dealii::SparseDirectUMFPACK direct;
+                    direct.initialize(system_matrix);
+                    direct.vmult(update, rhs);
+                  }
+                  update *= -1.0;
+                  update_constraints.distribute(update);
+                  ++newton_iterations;
+                  // Backtracking line search on the residual norm: contact
+                  // status, stick/slip and plastic loading switch inside a
+                  // Newton step, and a full step can then overshoot.
+                  const dealii::Vector<double> start = trial.solution;
+                  double                       step  = 1.0;
+                  for (unsigned int halving = 0;; ++halving)
+                    {
+                      trial.solution = start;
+                      trial.solution.add(step, update);
+                      double trial_norm = std::numeric_limits<double>::infinity();
+                      try
+                        {
+                          assemble(force, rhs, true);
+                          trial_norm = rhs.l2_norm();
+                        }
+                      catch (const std::exception &)
+                        {
+                          if (halving == max_halvings)
+                            throw;
+                        }
+                      if (trial_norm < (1.0 - 1e-4 * step) * norm ||
+                          halving == max_halvings)
+                        {
+                          norm = trial_norm;
+                          break;
+                        }
+                      step *= 0.5;
+                    }
+                }
+              if (!converged)
+                return false;
+              // Augmented Lagrangian: take the pressures as the new
+              // multipliers where a point penetrates too far.
+              double deepest = 0.0;
+              for (const auto &response : responses)
+                if (response.active)
+                  deepest = std::max(deepest, -response.gap);
+              if (deepest <= max_penetration)
+                return true;
+              for (unsigned int p = 0; p < n_contact_points; ++p)
+                trial.contact[p].multiplier = responses[p].pressure;
+            }
+          return false;
+        }
+      catch (const std::exception &)
+        {
+          // A failed return map, det F <= 0, a failed projection on the
+          // tool or a singular tangent (no contact left): cut back.
+          return false;
+        }
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::accept_increment(std::vector<double> &nodal_volume,
+                                       double              &volume,
+                                       PassoverResult      &result)
+    {
+      const double K     = parameters.wear_coefficient;
+      const double K_p   = parameters.friction.coefficient * K;
+      unsigned int point = 0;
+      // The mean slip of the contact surface, for the global check
+      // F_T . s of the worn volume.
+      dealii::Tensor<1, dim> mean_slip;
+      double                 contact_area = 0.0;
+      for (const auto &face : contact_faces)
+        for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
+          {
+            const ContactPointResponse<dim> &response = responses[point];
+            ContactPointHistory<dim>        &history  = trial.contact[point];
+            dealii::Point<dim>               x        = face.reference_points[q];
+            for (unsigned int i = 0; i < face.dofs.size(); ++i)
+              x[fe.system_to_component_index(i).first] +=
+                face.shape[q][i] * trial.solution[face.dofs[i]];
+            if (response.active)
+              {
+                // Friction dissipates -t_T . s per reference area of the
+                // sheet (t_T opposes the sheet's slip s).
+                const double dissipation =
+                  -(response.tangential_traction * response.slip) * face.JxW[q];
+                const double sliding =
+                  response.pressure * response.slip.norm() * face.JxW[q];
+                const double worn = parameters.archard_law == ArchardLaw::dissipation ?
+                                      K * dissipation :
+                                      K_p * sliding;
+                volume += worn;
+                tool_surface->deposit(response.surface_point, worn, nodal_volume);
+                history.tangential_traction = response.tangential_traction;
+                history.multiplier          = response.pressure;
+                mean_slip += response.slip * face.JxW[q];
+                contact_area += face.JxW[q];
+              }
+            else
+              {
+                history.tangential_traction = 0;
+                history.multiplier          = 0.0;
+              }
+            history.position = x;
+          }
+      if (contact_area > 0.0)
+        {
+          mean_slip /= contact_area;
+          double F_T_s = top_reaction_x * mean_slip[0];
+          if (dim == 3)
+            F_T_s += -contact_force[dim - 1] * mean_slip[dim - 1];
+          result.drag_work += F_T_s;
+          result.normal_sliding += contact_force[1] * mean_slip.norm();
+        }
+      trial.plastic = updated_plastic;
+      accepted      = trial;
+    }
+
+
+    template <int dim>
+    double
+    WearRunover<dim>::periodicity_mismatch() const
+    {
+      double mismatch = 0.0;
+      for (const auto &[slave, master] : periodic_pairs)
+        mismatch = std::max(mismatch,
+                            std::abs(accepted.solution[slave] -
+                                     accepted.solution[master]));
+      return mismatch;
+    }
+
+
+    template <int dim>
+    PassoverResult
+    WearRunover<dim>::run_passover(const unsigned int   passover,
+                                   const double         cycles,
+                                   std::vector<double> &nodal_volume,
+                                   std::ostream        &csv)
+    {
+      PassoverResult result;
+      result.passover      = passover;
+      result.cycles_before = cycles;
+      reset_sheet();
+      nodal_volume.assign(tool_surface->n_grid_nodes(), 0.0);
+      double volume = 0.0;
+
+      csv << "stage,drag,time,F_x,F_y" << (dim == 3 ? ",F_z" : "")
+          << ",F_x_reaction,newton,active_points,slipping_points,"
+             "max_penetration\n";
+      csv << std::setprecision(10);
+
+      double drag = 0.0;
+      // The last accepted drag increment, for the predictor.
+      double                 previous_drag_step = 0.0;
+      dealii::Vector<double> previous_drag_update(dof_handler.n_dofs());
+      // Per drag increment: drag, F_x/F_y, F_z/F_y, reaction F_x / F_y,
+      // F_x / (A k_f).
+      std::vector<std::array<double, 5>> drag_rows;
+      const double k_f = parameters.friction.shear_yield_strength;
+      auto         drag_row = [&]() {
+        const double F_N = contact_force[1];
+        return std::array<double, 5>{
+          {drag,
+           -contact_force[0] / F_N,
+           dim == 3 ? -contact_force[dim - 1] / F_N : 0.0,
+           top_reaction_x / F_N,
+           k_f > 0.0 ? -contact_force[0] / (area * k_f) : 0.0}};
+      };
+      auto   record = [&](const std::string &stage, const unsigned int newton) {
+        unsigned int active = 0, slipping = 0;
+        double       deepest = 0.0;
+        for (const auto &response : responses)
+          if (response.active)
+            {
+              ++active;
+              slipping += response.slipping ? 1 : 0;
+              deepest = std::max(deepest, -response.gap);
+            }
+        result.max_penetration = std::max(result.max_penetration, deepest);
+        csv << stage << ',' << drag << ',' << drag / parameters.drag_velocity
+            << ',' << -contact_force[0] << ',' << contact_force[1];
+        if (dim == 3)
+          csv << ',' << -contact_force[dim - 1];
+        csv << ',' << top_reaction_x << ',' << newton << ',' << active << ','
+            << slipping << ',' << deepest << '\n';
+        if (stage == "drag")
+          drag_rows.push_back(drag_row());
+      };
+
+      // An increment of one stage from the accepted state: @p prepare sets
+      // the prescribed values of the trial solution for the load value.
+      auto increment = [&](const double value,
+                           const std::function<void(double)> &prepare,
+                           const bool fix_master, const double applied) {
+        trial = accepted;
+        prepare(value);
+        unsigned int newton = 0;
+        const bool   ok     = solve(applied, fix_master, newton);
+        result.newton_iterations += newton;
+        return std::make_pair(ok, newton);
+      };
+      auto advance = [&](const std::string &stage, double &current,
+                         const double target, const double nominal,
+                         const std::function<void(double)> &prepare,
+                         const bool fix_master,
+                         const std::function<double(double)> &applied) {
+        double       step = nominal;
+        unsigned int cuts = 0;
+        while (current < target - 1e-12 * nominal)
+          {
+            if (const int signal = base::InterruptHandler::received())
+              throw PassoverInterrupted{signal};
+            const double value = std::min(current + step, target);
+            const auto [ok, newton] =
+              increment(value, prepare, fix_master, applied(value));
+            if (!ok)
+              {
+                if (++cuts > parameters.max_cutbacks)
+                  throw std::runtime_error(
+                    "passover " + std::to_string(passover) + ", " + stage +
+                    ": no convergence after " +
+                    std::to_string(parameters.max_cutbacks) +
+                    " cut-backs of the increment (at " + std::to_string(value) +
+                    ")");
+                ++result.cutbacks;
+                step *= 0.5;
+                continue;
+              }
+            if (stage == "drag")
+              {
+                previous_drag_update = trial.solution;
+                previous_drag_update -= accepted.solution;
+                previous_drag_step = value - current;
+              }
+            accept_increment(nodal_volume, volume, result);
+            current = value;
+            ++result.increments;
+            if (stage == "drag")
+              drag = current;
+            record(stage, newton);
+            if (stage == "drag" && parameters.sheet_vtu_every > 0 &&
+                result.increments % parameters.sheet_vtu_every == 0)
+              write_sheet_vtu("sheet-" + dealii::Utilities::int_to_string(passover, 4) +
+                              "-" +
+                              dealii::Utilities::int_to_string(result.increments, 4));
+            if (cuts == 0)
+              step = std::min(nominal, 2.0 * step);
+            cuts = 0;
+          }
+      };
+
+      // 1. close the contact: the top moves down by the closing
+      //    displacement.
+      double closing = 0.0;
+      advance(
+        "close",
+        closing,
+        parameters.closing_displacement,
+        parameters.closing_displacement,
+        [&](const double value) {
+          trial.solution[master_dof] = -value;
+          solution_constraints.distribute(trial.solution);
+        },
+        true,
+        [](double) { return 0.0; });
+      const double closing_force = contact_force[1];
+
+      // 2. F_ext on the master unknown, from the force the closing left.
+      double load = 0.0;
+      advance(
+        "load",
+        load,
+        1.0,
+        1.0 / parameters.load_increments,
+        [&](double) {},
+        false,
+        [&](const double value) {
+          return closing_force + value * (applied_force - closing_force);
+        });
+
+      drag_rows.push_back(drag_row());
+
+      // 3. drag: the top moves in x; the predictor moves the whole sheet
+      //    with it.
+      double       dragged  = 0.0;
+      const double distance = parameters.drag_periods * period_x;
+
+      advance(
+        "drag",
+        dragged,
+        distance,
+        parameters.drag_increment * parameters.element_size,
+        [&](const double value) {
+          // Predictor: in steady sliding the sheet's state moves along
+          // with the drag, so the previous drag increment extrapolated
+          // (secant) is close; the first drag increment moves the sheet
+          // rigidly with the top.
+          const double step = value - dragged;
+          if (previous_drag_step > 0.0)
+            trial.solution.add(step / previous_drag_step, previous_drag_update);
+          else
+            for (dealii::types::global_dof_index d = 0; d < dof_handler.n_dofs();
+                 ++d)
+              if (is_x_dof[d])
+                trial.solution[d] += step;
+          for (const auto dof : top_x_dofs)
+            trial.solution[dof] = value;
+          solution_constraints.distribute(trial.solution);
+        },
+        false,
+        [&](double) { return applied_force; });
+
+      // (3.18), (3.22): averages over the window, trapezoidal in the drag.
+      const double from = parameters.average_from * period_x - 1e-9 * period_x;
+      const double to   = parameters.average_to * period_x + 1e-9 * period_x;
+      std::array<double, 4> sums = {{0.0, 0.0, 0.0, 0.0}};
+      double                covered = 0.0;
+      for (unsigned int k = 1; k < drag_rows.size(); ++k)
+        {
+          const auto &a = drag_rows[k - 1], &b = drag_rows[k];
+          if (a[0] < from || b[0] > to)
+            continue;
+          const double w = b[0] - a[0];
+          covered += w;
+          for (unsigned int c = 0; c < 4; ++c)
+            sums[c] += 0.5 * (a[c + 1] + b[c + 1]) * w;
+        }
+      if (covered <= 0.0)
+        throw std::runtime_error("the averaging window holds no drag increment");
+      result.mu_x          = sums[0] / covered;
+      result.mu_z          = sums[1] / covered;
+      result.mu_x_reaction = sums[2] / covered;
+      result.friction_factor = sums[3] / covered;
+      result.mu_res    = std::hypot(result.mu_x, result.mu_z);
+      result.alpha_res = std::atan2(result.mu_z, result.mu_x) * 180.0 /
+                         3.14159265358979323846;
+
+      result.volume_per_cycle = volume;
+      double grid_volume      = 0.0;
+      for (const double v : nodal_volume)
+        grid_volume += v;
+      result.grid_volume_per_cycle = grid_volume;
+      return result;
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::write_sheet_vtu(const std::string &name) const
+    {
+      const dealii::QGauss<dim> quadrature(2);
+      const dealii::QGauss<dim> center(1);
+      dealii::FEValues<dim>     fe_values(fe,
+                                      quadrature,
+                                      dealii::update_gradients |
+                                        dealii::update_JxW_values);
+      dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
+      const unsigned int    n_q = quadrature.size();
+      dealii::Vector<double> von_mises(triangulation.n_active_cells()),
+        plastic_strain(triangulation.n_active_cells());
+      solid::FBarCellGradients<dim>                gradients;
+      std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      dealii::Vector<double>                       u_cell(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          center_values.reinit(cell);
+          gradients.fill(fe_values, center_values);
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            u_cell[i] = accepted.solution[dofs[i]];
+          const unsigned int c = cell->active_cell_index();
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const auto &state = accepted.plastic[c * n_q + q];
+              const dealii::Tensor<2, 3> F =
+                element->modified_deformation_gradient(gradients, u_cell, q);
+              const dealii::Tensor<2, 3> sigma =
+                material->piola_stress(F, state) * transpose(F) /
+                determinant(F);
+              const dealii::Tensor<2, 3> s =
+                sigma - trace(sigma) / 3.0 * dealii::Tensor<2, 3>(
+                                               dealii::unit_symmetric_tensor<3>());
+              von_mises[c] += std::sqrt(1.5 * scalar_product(s, s)) / n_q;
+              plastic_strain[c] += state.eps_p / n_q;
+            }
+        }
+      dealii::DataOut<dim> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(dim,
+                       dealii::DataComponentInterpretation::component_is_part_of_vector);
+      data_out.add_data_vector(accepted.solution,
+                               std::vector<std::string>(dim, "displacement"),
+                               dealii::DataOut<dim>::type_dof_data,
+                               interpretation);
+      data_out.add_data_vector(von_mises, "von_Mises");
+      data_out.add_data_vector(plastic_strain, "plastic_strain");
+      data_out.build_patches();
+      std::ofstream out(parameters.output_directory + "/" + name + ".vtu");
+      data_out.write_vtu(out);
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::write_tool(const unsigned int passover) const
+    {
+      const std::string stem = parameters.output_directory + "/tool-" +
+                               dealii::Utilities::int_to_string(passover, 4);
+      std::ofstream csv(stem + ".csv");
+      csv << std::setprecision(12) << "x," << (dim == 3 ? "z," : "")
+          << "height,wear_depth\n";
+      const unsigned int n = tool_surface->n_grid_nodes();
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const auto xi = tool_surface->grid_node(i);
+          csv << xi[0] << ',';
+          if (dim == 3)
+            csv << xi[dim - 2] << ',';
+          csv << tool_surface->height(xi) << ','
+              << tool_surface->wear_depth()[i] << '\n';
+        }
+
+      // The tool surface as a VTU: points (x, h, z), lines (2d) or quads
+      // (3d) of the wear grid, with the height and the wear depth.
+      const unsigned int n_z =
+        dim == 3 ? static_cast<unsigned int>(std::lround(
+                     period_z / (tool_surface->grid_node(1)[dim - 2] -
+                                 tool_surface->grid_node(0)[dim - 2]))) :
+                   1;
+      const unsigned int n_x = n / n_z;
+      std::vector<std::array<unsigned int, 4>> cells;
+      for (unsigned int ix = 0; ix + 1 < n_x; ++ix)
+        for (unsigned int iz = 0; iz < (dim == 3 ? n_z - 1 : 1); ++iz)
+          cells.push_back({{ix * n_z + iz,
+                            (ix + 1) * n_z + iz,
+                            (ix + 1) * n_z + iz + 1,
+                            ix * n_z + iz + 1}});
+      std::ofstream vtu(stem + ".vtu");
+      vtu << std::setprecision(12)
+          << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+             "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+          << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\""
+          << cells.size() << "\">\n<Points>\n<DataArray type=\"Float64\" "
+             "NumberOfComponents=\"3\" format=\"ascii\">\n";
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const auto p = tool_surface->point(tool_surface->grid_node(i));
+          vtu << p[0] << ' ' << p[1] << ' ' << (dim == 3 ? p[dim - 1] : 0.0)
+              << '\n';
+        }
+      vtu << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" "
+             "Name=\"connectivity\" format=\"ascii\">\n";
+      for (const auto &c : cells)
+        {
+          if (dim == 3)
+            vtu << c[0] << ' ' << c[1] << ' ' << c[2] << ' ' << c[3] << '\n';
+          else
+            vtu << c[0] << ' ' << c[1] << '\n';
+        }
+      vtu << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" "
+             "format=\"ascii\">\n";
+      for (unsigned int k = 0; k < cells.size(); ++k)
+        vtu << (k + 1) * (dim == 3 ? 4 : 2) << '\n';
+      vtu << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" "
+             "format=\"ascii\">\n";
+      for (unsigned int k = 0; k < cells.size(); ++k)
+        vtu << (dim == 3 ? 9 : 3) << '\n';
+      vtu << "</DataArray>\n</Cells>\n<PointData Scalars=\"wear_depth\">\n"
+             "<DataArray type=\"Float64\" Name=\"wear_depth\" "
+             "format=\"ascii\">\n";
+      for (const double w : tool_surface->wear_depth())
+        vtu << w << '\n';
+      vtu << "</DataArray>\n<DataArray type=\"Float64\" Name=\"height\" "
+             "format=\"ascii\">\n";
+      for (unsigned int i = 0; i < n; ++i)
+        vtu << tool_surface->height(tool_surface->grid_node(i)) << '\n';
+      vtu << "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n"
+             "</VTKFile>\n";
+    }
+
+
+    namespace
+    {
+      constexpr std::uint64_t restart_magic = 0x5355524657524e01ULL;
+
+      void
+      write_wear_history(const std::string                 &file,
+                         const std::vector<PassoverResult> &results)
+      {
+        std::ofstream out(file);
+        out << std::setprecision(10)
+            << "passover,cycles,upscaling,mu_x,mu_z,mu_res,alpha_res,m,"
+               "mu_x_reaction,max_depth_per_cycle,max_wear_depth,"
+               "worn_volume_per_cycle,increments,newton,cutbacks\n";
+        for (const auto &r : results)
+          out << r.passover << ',' << r.cycles_before + r.upscaling << ','
+              << r.upscaling << ',' << r.mu_x << ',' << r.mu_z << ','
+              << r.mu_res << ',' << r.alpha_res << ',' << r.friction_factor
+              << ',' << r.mu_x_reaction << ',' << r.max_depth_per_cycle << ','
+              << r.max_wear_depth << ',' << r.volume_per_cycle << ','
+              << r.increments << ',' << r.newton_iterations << ','
+              << r.cutbacks << '\n';
+      }
+
+    } // namespace
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::write_restart(
+      const unsigned int                 passover,
+      const double                       cycles,
+      const std::vector<PassoverResult> &results) const
+    {
+      const std::string file = parameters.output_directory + "/restart.bin";
+      {
+        std::ofstream out(file + ".new", std::ios::binary);
+        base::write_binary(out, restart_magic);
+        base::write_binary(out, static_cast<std::uint32_t>(dim));
+        base::write_binary(out, passover);
+        base::write_binary(out, cycles);
+        base::write_binary(out, tool_surface->wear_depth());
+        base::write_binary(out, results);
+      }
+      std::rename((file + ".new").c_str(), file.c_str());
+    }
+
+
+    template <int dim>
+    bool
+    WearRunover<dim>::read_restart(unsigned int                &passover,
+                                   double                      &cycles,
+                                   std::vector<PassoverResult> &results)
+    {
+      const std::string file = parameters.output_directory + "/restart.bin";
+      std::ifstream     in(file, std::ios::binary);
+      if (!in)
+        return false;
+      std::uint64_t magic = 0;
+      std::uint32_t file_dim = 0;
+      std::vector<double> depth;
+      base::read_binary(in, magic);
+      base::read_binary(in, file_dim);
+      base::read_binary(in, passover);
+      base::read_binary(in, cycles);
+      base::read_binary(in, depth);
+      base::read_binary(in, results);
+      if (!in || magic != restart_magic || file_dim != dim ||
+          depth.size() != tool_surface->n_grid_nodes())
+        throw InputError("resume",
+                         file + " is not a restart file of this scene");
+      tool_surface->set_wear(depth);
+      return true;
+    }
+
+
+    template <int dim>
+    std::vector<PassoverResult>
+    WearRunover<dim>::run()
+    {
+      const std::string &dir = parameters.output_directory;
+      prepare_output_directory(dir);
+      write_used_parameters(prm, dir);
+
+      unsigned int                passover = 0;
+      double                      cycles   = 0.0;
+      std::vector<PassoverResult> results;
+      if (parameters.resume && !read_restart(passover, cycles, results))
+        throw InputError("restart/resume",
+                         "is true, but there is no " + dir + "/restart.bin");
+      if (!parameters.resume)
+        write_tool(0);
+
+      std::cout << "wear_runover " << dim << "d: cut-out " << period_x;
+      if (dim == 3)
+        std::cout << " x " << period_z;
+      std::cout << " mm, " << triangulation.n_active_cells() << " cells, "
+                << dof_handler.n_dofs() << " unknowns, " << n_contact_points
+                << " contact points, F_ext = " << applied_force
+                << (dim == 2 ? " N/mm" : " N") << std::endl;
+
+      std::string stop_reason = "target cycles reached";
+      dealii::Timer                wall;
+      unsigned int                 done = 0;
+      const base::InterruptHandler interrupt_handler;
+      auto summarise = [&](const bool completed, const std::string &reason) {
+        std::ofstream out(dir + "/summary.json");
+        const auto    times =
+          computing_timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+        auto time_of = [&](const std::string &section) {
+          const auto it = times.find(section);
+          return it == times.end() ? 0.0 : it->second;
+        };
+        out << std::setprecision(10) << "{\n"
+            << "  \"dimension\": " << dim << ",\n"
+            << "  \"completed\": " << (completed ? "true" : "false") << ",\n"
+            << "  \"stop_reason\": \"" << reason << "\",\n"
+            << "  \"cut_out_length\": " << period_x << ",\n"
+            << "  \"cut_out_width\": " << (dim == 3 ? period_z : 1.0) << ",\n"
+            << "  \"cells\": " << triangulation.n_active_cells() << ",\n"
+            << "  \"unknowns\": " << dof_handler.n_dofs() << ",\n"
+            << "  \"passovers\": " << results.size() << ",\n"
+            << "  \"cycles\": " << cycles << ",\n";
+        if (!results.empty())
+          out << "  \"initial_mu_x\": " << results.front().mu_x << ",\n"
+              << "  \"final_mu_x\": " << results.back().mu_x << ",\n"
+              << "  \"final_mu_z\": " << results.back().mu_z << ",\n"
+              << "  \"final_mu_res\": " << results.back().mu_res << ",\n"
+              << "  \"final_alpha_res\": " << results.back().alpha_res << ",\n"
+              << "  \"final_m\": " << results.back().friction_factor << ",\n"
+              << "  \"max_wear_depth\": " << results.back().max_wear_depth
+              << ",\n";
+        out << "  \"worn_volume\": " << tool_surface->worn_volume() << ",\n"
+            << "  \"passovers_this_run\": " << done << ",\n"
+            << "  \"wall_time\": " << wall.wall_time() << ",\n"
+            << "  \"wall_time_assembly\": " << time_of("assembly") << ",\n"
+            << "  \"wall_time_solve\": " << time_of("solve") << "\n}\n";
+      };
+
+      while (cycles < parameters.target_cycles - 0.5 &&
+             results.size() < parameters.max_passovers)
+        {
+          if (parameters.stop_after_passovers > 0 &&
+              done == parameters.stop_after_passovers)
+            {
+              stop_reason = "stop after passovers";
+              std::cout << "Stopping after " << done
+                        << " passovers as asked; resume with restart/resume = "
+                           "true"
+                        << std::endl;
+              summarise(false, stop_reason);
+              return results;
+            }
+          ++passover;
+          std::vector<double> nodal_volume;
+          PassoverResult      result;
+          const double        start = wall.wall_time();
+          try
+            {
+              std::ofstream csv(dir + "/passover-" +
+                                dealii::Utilities::int_to_string(passover, 4) +
+                                ".csv");
+              result = run_passover(passover, cycles, nodal_volume, csv);
+            }
+          catch (const PassoverInterrupted &interrupted)
+            {
+              const std::string name = base::signal_name(interrupted.signal);
+              summarise(false, name);
+              throw base::Interrupted(
+                interrupted.signal,
+                "stopped by " + name + " in passover " +
+                  std::to_string(passover) + "; restart.bin (after passover " +
+                  std::to_string(passover - 1) + ") and summary.json are in " +
+                  dir + ", resume with --set \"restart/resume=true\"");
+            }
+          catch (const std::runtime_error &error)
+            {
+              summarise(false, error.what());
+              throw std::runtime_error(
+                std::string(error.what()) + "; the " +
+                std::to_string(results.size()) +
+                " completed passovers and restart.bin are kept in " + dir);
+            }
+
+          // (3.34): the upscaling factor M keeps M max V_W <= delta_max l_e.
+          std::vector<double> depth(nodal_volume.size());
+          double              max_depth = 0.0;
+          for (unsigned int i = 0; i < depth.size(); ++i)
+            {
+              depth[i]  = nodal_volume[i] / tool_surface->grid_node_area(i);
+              max_depth = std::max(max_depth, depth[i]);
+            }
+          const double remaining = std::round(parameters.target_cycles - cycles);
+          double       M         = remaining;
+          if (max_depth > 0.0)
+            M = std::floor(parameters.maximum_depth_ratio *
+                           parameters.element_size / max_depth);
+          M = std::max(1.0, std::min(M, remaining));
+          for (double &d : depth)
+            d *= M;
+          tool_surface->add_wear(depth);
+          cycles += M;
+          result.upscaling           = M;
+          result.max_depth_per_cycle = max_depth;
+          result.max_wear_depth =
+            *std::max_element(tool_surface->wear_depth().begin(),
+                              tool_surface->wear_depth().end());
+          results.push_back(result);
+          ++done;
+          write_wear_history(dir + "/wear_history.csv", results);
+          write_tool(passover);
+          write_restart(passover, cycles, results);
+
+          const double per_passover = (wall.wall_time() - start);
+          const double left =
+            std::ceil((parameters.target_cycles - cycles) / M) * per_passover;
+          std::cout << "passover " << passover << ": cycles " << std::setw(8)
+                    << cycles << " (M = " << M << "), mu_x = " << std::fixed
+                    << std::setprecision(4) << result.mu_x;
+          if (dim == 3)
+            std::cout << ", mu_z = " << result.mu_z;
+          std::cout << std::defaultfloat << std::setprecision(4)
+                    << ", max wear depth = " << result.max_wear_depth
+                    << " mm, " << result.increments << " increments, "
+                    << result.newton_iterations << " Newton, "
+                    << result.cutbacks << " cut-backs, ETA "
+                    << std::setprecision(3) << left << " s" << std::endl;
+        }
+      if (cycles < parameters.target_cycles - 0.5)
+        stop_reason = "max passovers reached";
+      summarise(cycles >= parameters.target_cycles - 0.5, stop_reason);
+      return results;
+    }
+
+
+    template class WearRunover<2>;
+    template class WearRunover<3>;
+  } // namespace wear
+} // namespace surfin

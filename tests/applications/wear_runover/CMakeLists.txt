@@ -1,0 +1,2 @@
+set(TEST_TARGET wear_runover)
+deal_ii_pickup_tests()
