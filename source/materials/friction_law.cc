@@ -39,9 +39,9 @@ namespace surfin
             return 0.0;
           case Type::combined:
           default:
-            return coefficient * p < friction_factor * shear_yield_strength ?
-                     coefficient :
-                     0.0;
+            return coefficient * p < friction_factor * shear_yield_strength
+                     ? coefficient
+                     : 0.0;
         }
     }
 
@@ -74,9 +74,9 @@ namespace surfin
                                   const double initial_yield_stress)
     {
       const std::string law = prm.get("law");
-      type                  = law == "Coulomb"        ? Type::coulomb :
-                              law == "constant shear" ? Type::constant_shear :
-                                                        Type::combined;
+      type                  = law == "Coulomb"          ? Type::coulomb
+                              : law == "constant shear" ? Type::constant_shear
+                                                        : Type::combined;
       coefficient           = prm.get_double("coefficient");
       friction_factor       = prm.get_double("friction factor");
       require_parameter(coefficient >= 0.0,
@@ -85,8 +85,8 @@ namespace surfin
                           ")");
       require_parameter(friction_factor >= 0.0 && friction_factor <= 1.0,
                         "friction factor",
-                        "must lie in [0, 1] (is " +
-                          prm.get("friction factor") + ")");
+                        "must lie in [0, 1] (is " + prm.get("friction factor") +
+                          ")");
       require_parameter(type == Type::coulomb || friction_factor > 0.0,
                         "friction factor",
                         "must be > 0 for law = " + law);

@@ -42,7 +42,7 @@ namespace surfin
                   const dealii::Vector<double> &u_cell,
                   const unsigned int            q)
         {
-          F                         = deformation_gradient(gradients.grad_phi[q], u_cell);
+          F = deformation_gradient(gradients.grad_phi[q], u_cell);
           const dealii::Tensor<2, dim> F0 =
             deformation_gradient(gradients.grad_phi_center, u_cell);
           const double J  = determinant(F);
@@ -93,7 +93,8 @@ namespace surfin
     template <int dim>
     FBarElement<dim>::FBarElement(const materials::SolidMaterial &material)
         : material(material)
-    {}
+    {
+    }
 
 
     template <int dim>
@@ -133,7 +134,8 @@ namespace surfin
           const FBarPoint<dim> point(gradients, u_cell, q);
           dealii::Tensor<2, 3> P3;
           dealii::Tensor<4, 3> A3;
-          material.stress(point.F_bar(), old[q], P3, tangent ? &A3 : nullptr, &updated[q]);
+          material.stress(
+            point.F_bar(), old[q], P3, tangent ? &A3 : nullptr, &updated[q]);
 
           dealii::Tensor<2, dim> P;
           for (unsigned int a = 0; a < dim; ++a)
@@ -146,8 +148,8 @@ namespace surfin
             {
               const dealii::Tensor<2, dim> &G  = gradients.grad_phi[q][i];
               const dealii::Tensor<2, dim> &G0 = gradients.grad_phi_center[i];
-              F_inv_G[i]   = point.F_inv * G;
-              F0_inv_G0[i] = point.F0_inv * G0;
+              F_inv_G[i]                       = point.F_inv * G;
+              F0_inv_G0[i]                     = point.F0_inv * G0;
               // g_i = alpha (F0^{-T} : G0_i - F^{-T} : G_i): d(ln beta)/du_i.
               g[i]      = alpha * (trace(F0_inv_G0[i]) - trace(F_inv_G[i]));
               dF_bar[i] = point.beta * (G + point.F * g[i]);
@@ -173,11 +175,12 @@ namespace surfin
                 // d g_i / du_j = alpha (tr(F^-1 G_j F^-1 G_i)
                 //                       - tr(F0^-1 G0_j F0^-1 G0_i))
                 const double dg_ij =
-                  alpha * (scalar_product(F_inv_G[j], transpose(F_inv_G[i])) -
-                           scalar_product(F0_inv_G0[j], transpose(F0_inv_G0[i])));
+                  alpha *
+                  (scalar_product(F_inv_G[j], transpose(F_inv_G[i])) -
+                   scalar_product(F0_inv_G0[j], transpose(F0_inv_G0[i])));
                 const double geometric =
-                  point.beta * (g[j] * (P_G[i] + P_F * g[i]) + g[i] * P_G[j] +
-                                P_F * dg_ij);
+                  point.beta *
+                  (g[j] * (P_G[i] + P_F * g[i]) + g[i] * P_G[j] + P_F * dg_ij);
                 (*tangent)(i, j) +=
                   (scalar_product(dF_bar[i], A_dF_bar[j]) + geometric) * JxW;
               }

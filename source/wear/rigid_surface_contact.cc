@@ -56,7 +56,8 @@ namespace surfin
         , friction(friction)
         , eps_N(normal_penalty)
         , eps_T(tangential_penalty)
-    {}
+    {
+    }
 
 
     template <int dim>
@@ -68,9 +69,9 @@ namespace surfin
       for (unsigned int iteration = 0; iteration < 50; ++iteration)
         {
           const dealii::Tensor<1, dim> d = x - surface.point(xi);
-          const auto T = surface_tangents<dim>(surface.gradient(xi));
+          const auto T  = surface_tangents<dim>(surface.gradient(xi));
           const auto h2 = surface.hessian(xi);
-          dealii::Tensor<2, dim - 1> H;
+          dealii::Tensor<2, dim - 1>  H;
           std::array<double, dim - 1> minus_G;
           for (unsigned int a = 0; a < dim - 1; ++a)
             {
@@ -95,17 +96,18 @@ namespace surfin
 
     template <int dim>
     ContactPointResponse<dim>
-    RigidSurfaceContact<dim>::evaluate(const dealii::Point<dim>       &x,
-                                       const ContactPointHistory<dim> &old) const
+    RigidSurfaceContact<dim>::evaluate(
+      const dealii::Point<dim>       &x,
+      const ContactPointHistory<dim> &old) const
     {
       using AD = Sacado::Fad::SFad<double, dim>;
       ContactPointResponse<dim> response;
 
-      const auto xi0    = closest_point(x);
-      const auto grad_h = surface.gradient(xi0);
-      const auto hess_h = surface.hessian(xi0);
-      const auto p0     = surface.point(xi0);
-      const auto T      = surface_tangents<dim>(grad_h);
+      const auto xi0         = closest_point(x);
+      const auto grad_h      = surface.gradient(xi0);
+      const auto hess_h      = surface.hessian(xi0);
+      const auto p0          = surface.point(xi0);
+      const auto T           = surface_tangents<dim>(grad_h);
       response.surface_point = xi0;
 
       std::array<AD, dim> xa;
@@ -157,7 +159,7 @@ namespace surfin
 
       // The tangential slip since the last accepted increment.
       dealii::Tensor<1, dim> dx = x - old.position;
-      response.slip = dx - (dx * response.normal) * response.normal;
+      response.slip             = dx - (dx * response.normal) * response.normal;
 
       const AD pressure = old.multiplier - eps_N * gap;
       if (pressure.val() <= 0.0)
@@ -169,7 +171,8 @@ namespace surfin
       AD                  v_n = 0.0;
       for (unsigned int d = 0; d < dim; ++d)
         {
-          trial[d] = old.tangential_traction[d] - eps_T * (xa[d] - old.position[d]);
+          trial[d] =
+            old.tangential_traction[d] - eps_T * (xa[d] - old.position[d]);
           v_n += trial[d] * n[d];
         }
       AD trial_sq = 0.0;

@@ -38,14 +38,14 @@ namespace surfin
           cell = std::clamp(cell, 0, static_cast<int>(n_nodes) - 2);
         const double t = s - cell;
         // Basis: H00 f_i + H10 M_i + H01 f_i+1 + H11 M_i+1 and derivatives.
-        const std::array<double, 4> H = {{2 * t * t * t - 3 * t * t + 1,
-                                          t * t * t - 2 * t * t + t,
-                                          -2 * t * t * t + 3 * t * t,
-                                          t * t * t - t * t}};
-        const std::array<double, 4> dH = {{6 * t * t - 6 * t,
-                                           3 * t * t - 4 * t + 1,
-                                           -6 * t * t + 6 * t,
-                                           3 * t * t - 2 * t}};
+        const std::array<double, 4> H   = {{2 * t * t * t - 3 * t * t + 1,
+                                            t * t * t - 2 * t * t + t,
+                                            -2 * t * t * t + 3 * t * t,
+                                            t * t * t - t * t}};
+        const std::array<double, 4> dH  = {{6 * t * t - 6 * t,
+                                            3 * t * t - 4 * t + 1,
+                                            -6 * t * t + 6 * t,
+                                            3 * t * t - 2 * t}};
         const std::array<double, 4> ddH = {
           {12 * t - 6, 6 * t - 4, -12 * t + 6, 6 * t - 2}};
         const int n    = static_cast<int>(n_nodes);
@@ -173,10 +173,9 @@ namespace surfin
       h_x = length / n_x;
       if (dim == 3)
         {
-          n_z = std::max(
-            3u,
-            static_cast<unsigned int>(
-              std::ceil(parameters.period_z() / grid_spacing)));
+          n_z = std::max(3u,
+                         static_cast<unsigned int>(
+                           std::ceil(parameters.period_z() / grid_spacing)));
           h_z = parameters.period_z() / n_z;
         }
       else
@@ -197,10 +196,10 @@ namespace surfin
     {
       if (prm.shape == "flat")
         return 0.0;
-      const double angle = prm.sliding_angle * pi / 180.0;
-      const double k     = 2.0 * pi / prm.wavelength;
-      const std::array<double, 2> wave = {{k * std::cos(angle),
-                                           k * std::sin(angle)}};
+      const double                angle = prm.sliding_angle * pi / 180.0;
+      const double                k     = 2.0 * pi / prm.wavelength;
+      const std::array<double, 2> wave  = {
+         {k * std::cos(angle), k * std::sin(angle)}};
       double phase = wave[0] * xi[0];
       if (dim == 3)
         phase += wave[1] * xi[dim - 2];
@@ -225,8 +224,8 @@ namespace surfin
                                         const unsigned int  b) const
     {
       const auto sx = hermite_stencil(xi[0] / h_x, n_x + 1, false);
-      const auto sz = dim == 3 ? hermite_stencil(xi[dim - 2] / h_z, n_z, true) :
-                                 hermite_stencil(0.0, 1, true);
+      const auto sz = dim == 3 ? hermite_stencil(xi[dim - 2] / h_z, n_z, true)
+                               : hermite_stencil(0.0, 1, true);
       // Derivative orders in x and z.
       unsigned int ox = 0, oz = 0;
       if (order >= 1)
@@ -350,10 +349,8 @@ namespace surfin
           const int    jz = static_cast<int>(std::floor(sz));
           const double tz = sz - jz;
           const int    n  = static_cast<int>(n_z);
-          wz              = {{{static_cast<unsigned int>(((jz % n) + n) % n),
-                               1.0 - tz},
-                              {static_cast<unsigned int>(((jz + 1) % n + n) % n),
-                               tz}}};
+          wz = {{{static_cast<unsigned int>(((jz % n) + n) % n), 1.0 - tz},
+                 {static_cast<unsigned int>(((jz + 1) % n + n) % n), tz}}};
         }
       for (const auto &[iz, w] : wz)
         {

@@ -10,16 +10,16 @@
 
 #include <surfin/base/application.h>
 #include <surfin/base/binary_io.h>
-#include <surfin/base/interrupt.h>
 #include <surfin/base/input_error.h>
+#include <surfin/base/interrupt.h>
 #include <surfin/wear/wear_runover.h>
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
-#include <functional>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -89,16 +89,18 @@ namespace surfin
                           dealii::TimerOutput::wall_times)
     {
       parameters.parse_parameters(prm, dim);
-      period_x = parameters.tool.period_x();
-      period_z = parameters.tool.period_z();
-      area     = dim == 3 ? period_x * period_z : period_x;
+      period_x      = parameters.tool.period_x();
+      period_z      = parameters.tool.period_z();
+      area          = dim == 3 ? period_x * period_z : period_x;
       applied_force = parameters.contact_pressure * area;
 
-      tool_surface = std::make_unique<ToolSurface<dim>>(
-        parameters.tool,
-        parameters.grid_spacing_factor * parameters.element_size);
-      material = std::make_unique<materials::SolidMaterial>(parameters.material);
-      element  = std::make_unique<solid::FBarElement<dim>>(*material);
+      tool_surface =
+        std::make_unique<ToolSurface<dim>>(parameters.tool,
+                                           parameters.grid_spacing_factor *
+                                             parameters.element_size);
+      material =
+        std::make_unique<materials::SolidMaterial>(parameters.material);
+      element = std::make_unique<solid::FBarElement<dim>>(*material);
       const double penalty = parameters.penalty_factor *
                              youngs_modulus(parameters.material.moduli) /
                              parameters.element_size;
@@ -119,7 +121,7 @@ namespace surfin
       const double bottom = tool_surface->top();
       const double height = parameters.height_factor * period_x;
       std::vector<std::vector<double>> steps(dim);
-      auto uniform = [&](const double length) {
+      auto                             uniform = [&](const double length) {
         const unsigned int n = static_cast<unsigned int>(
           std::ceil(length / (parameters.contact_element_factor * l_e) - 1e-9));
         return std::vector<double>(n, length / n);
@@ -242,8 +244,8 @@ namespace surfin
       system_matrix.reinit(sparsity_pattern);
 
       // Contact points on the bottom faces.
-      const dealii::QGauss<dim - 1>  face_quadrature(parameters.contact_points);
-      dealii::FEFaceValues<dim>      face_values(fe,
+      const dealii::QGauss<dim - 1> face_quadrature(parameters.contact_points);
+      dealii::FEFaceValues<dim>     face_values(fe,
                                             face_quadrature,
                                             dealii::update_values |
                                               dealii::update_quadrature_points |
@@ -264,7 +266,8 @@ namespace surfin
                   for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
                     values[i] = face_values.shape_value(i, q);
                   face.shape.push_back(values);
-                  face.reference_points.push_back(face_values.quadrature_point(q));
+                  face.reference_points.push_back(
+                    face_values.quadrature_point(q));
                   face.JxW.push_back(face_values.JxW(q));
                 }
               n_contact_points += face_quadrature.size();
@@ -302,21 +305,19 @@ namespace surfin
                                const bool              with_matrix)
     {
       dealii::TimerOutput::Scope timer(computing_timer, "assembly");
-      const dealii::QGauss<dim> quadrature(2);
-      const dealii::QGauss<dim> center(1);
-      dealii::FEValues<dim>     fe_values(fe,
-                                      quadrature,
-                                      dealii::update_gradients |
-                                        dealii::update_JxW_values);
+      const dealii::QGauss<dim>  quadrature(2);
+      const dealii::QGauss<dim>  center(1);
+      dealii::FEValues<dim>      fe_values(
+        fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
       dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
       const unsigned int    n_dofs = fe.n_dofs_per_cell();
       const unsigned int    n_q    = quadrature.size();
 
-      solid::FBarCellGradients<dim> gradients;
+      solid::FBarCellGradients<dim>                gradients;
       std::vector<dealii::types::global_dof_index> dofs(n_dofs);
-      dealii::Vector<double>                       u_cell(n_dofs), r_cell(n_dofs);
-      dealii::FullMatrix<double>                   K_cell(n_dofs, n_dofs);
-      std::vector<materials::PlasticState>         old(n_q), updated(n_q);
+      dealii::Vector<double>               u_cell(n_dofs), r_cell(n_dofs);
+      dealii::FullMatrix<double>           K_cell(n_dofs, n_dofs);
+      std::vector<materials::PlasticState> old(n_q), updated(n_q);
 
       if (with_matrix)
         system_matrix = 0;
@@ -351,7 +352,7 @@ namespace surfin
             update_constraints.distribute_local_to_global(r_cell, dofs, rhs);
         }
 
-      contact_force = 0;
+      contact_force      = 0;
       unsigned int point = 0;
       for (const auto &face : contact_faces)
         {
@@ -394,7 +395,9 @@ namespace surfin
             update_constraints.distribute_local_to_global(
               K_cell, r_cell, face.dofs, system_matrix, rhs);
           else
-            update_constraints.distribute_local_to_global(r_cell, face.dofs, rhs);
+            update_constraints.distribute_local_to_global(r_cell,
+                                                          face.dofs,
+                                                          rhs);
         }
 
       // F_ext presses down on the master: r = ... - f_ext = ... + force.
@@ -415,7 +418,7 @@ namespace surfin
                             unsigned int &newton_iterations)
     {
       make_constraints(update_constraints, true, fix_master);
-      const double           tolerance = parameters.force_tolerance * applied_force;
+      const double tolerance = parameters.force_tolerance * applied_force;
       dealii::Vector<double> rhs, update(dof_handler.n_dofs());
       const double           max_penetration =
         parameters.penetration_tolerance * parameters.element_size;
@@ -438,7 +441,7 @@ namespace surfin
                   if (it == parameters.max_newton_iterations)
                     break;
                   {
-                    dealii::TimerOutput::Scope timer(computing_timer, "solve");
+                    dealii::TimerOutput::Scope  timer(computing_timer, "solve");
                     dealii::SparseDirectUMFPACK direct;
                     direct.initialize(system_matrix);
                     direct.vmult(update, rhs);
@@ -455,7 +458,8 @@ namespace surfin
                     {
                       trial.solution = start;
                       trial.solution.add(step, update);
-                      double trial_norm = std::numeric_limits<double>::infinity();
+                      double trial_norm =
+                        std::numeric_limits<double>::infinity();
                       try
                         {
                           assemble(force, rhs, true);
@@ -517,7 +521,7 @@ namespace surfin
           {
             const ContactPointResponse<dim> &response = responses[point];
             ContactPointHistory<dim>        &history  = trial.contact[point];
-            dealii::Point<dim>               x        = face.reference_points[q];
+            dealii::Point<dim>               x = face.reference_points[q];
             for (unsigned int i = 0; i < face.dofs.size(); ++i)
               x[fe.system_to_component_index(i).first] +=
                 face.shape[q][i] * trial.solution[face.dofs[i]];
@@ -529,11 +533,14 @@ namespace surfin
                   -(response.tangential_traction * response.slip) * face.JxW[q];
                 const double sliding =
                   response.pressure * response.slip.norm() * face.JxW[q];
-                const double worn = parameters.archard_law == ArchardLaw::dissipation ?
-                                      K * dissipation :
-                                      K_p * sliding;
+                const double worn =
+                  parameters.archard_law == ArchardLaw::dissipation
+                    ? K * dissipation
+                    : K_p * sliding;
                 volume += worn;
-                tool_surface->deposit(response.surface_point, worn, nodal_volume);
+                tool_surface->deposit(response.surface_point,
+                                      worn,
+                                      nodal_volume);
                 history.tangential_traction = response.tangential_traction;
                 history.multiplier          = response.pressure;
                 mean_slip += response.slip * face.JxW[q];
@@ -599,7 +606,7 @@ namespace surfin
       // Per drag increment: drag, F_x/F_y, F_z/F_y, reaction F_x / F_y,
       // F_x / (A k_f).
       std::vector<std::array<double, 5>> drag_rows;
-      const double k_f = parameters.friction.shear_yield_strength;
+      const double k_f      = parameters.friction.shear_yield_strength;
       auto         drag_row = [&]() {
         const double F_N = contact_force[1];
         return std::array<double, 5>{
@@ -609,7 +616,7 @@ namespace surfin
            top_reaction_x / F_N,
            k_f > 0.0 ? -contact_force[0] / (area * k_f) : 0.0}};
       };
-      auto   record = [&](const std::string &stage, const unsigned int newton) {
+      auto record = [&](const std::string &stage, const unsigned int newton) {
         unsigned int active = 0, slipping = 0;
         double       deepest = 0.0;
         for (const auto &response : responses)
@@ -632,9 +639,10 @@ namespace surfin
 
       // An increment of one stage from the accepted state: @p prepare sets
       // the prescribed values of the trial solution for the load value.
-      auto increment = [&](const double value,
+      auto increment = [&](const double                       value,
                            const std::function<void(double)> &prepare,
-                           const bool fix_master, const double applied) {
+                           const bool                         fix_master,
+                           const double                       applied) {
         trial = accepted;
         prepare(value);
         unsigned int newton = 0;
@@ -642,10 +650,12 @@ namespace surfin
         result.newton_iterations += newton;
         return std::make_pair(ok, newton);
       };
-      auto advance = [&](const std::string &stage, double &current,
-                         const double target, const double nominal,
-                         const std::function<void(double)> &prepare,
-                         const bool fix_master,
+      auto advance = [&](const std::string                   &stage,
+                         double                              &current,
+                         const double                         target,
+                         const double                         nominal,
+                         const std::function<void(double)>   &prepare,
+                         const bool                           fix_master,
                          const std::function<double(double)> &applied) {
         double       step = nominal;
         unsigned int cuts = 0;
@@ -683,9 +693,9 @@ namespace surfin
             record(stage, newton);
             if (stage == "drag" && parameters.sheet_vtu_every > 0 &&
                 result.increments % parameters.sheet_vtu_every == 0)
-              write_sheet_vtu("sheet-" + dealii::Utilities::int_to_string(passover, 4) +
-                              "-" +
-                              dealii::Utilities::int_to_string(result.increments, 4));
+              write_sheet_vtu(
+                "sheet-" + dealii::Utilities::int_to_string(passover, 4) + "-" +
+                dealii::Utilities::int_to_string(result.increments, 4));
             if (cuts == 0)
               step = std::min(nominal, 2.0 * step);
             cuts = 0;
@@ -742,7 +752,8 @@ namespace surfin
           if (previous_drag_step > 0.0)
             trial.solution.add(step / previous_drag_step, previous_drag_update);
           else
-            for (dealii::types::global_dof_index d = 0; d < dof_handler.n_dofs();
+            for (dealii::types::global_dof_index d = 0;
+                 d < dof_handler.n_dofs();
                  ++d)
               if (is_x_dof[d])
                 trial.solution[d] += step;
@@ -756,7 +767,7 @@ namespace surfin
       // (3.18), (3.22): averages over the window, trapezoidal in the drag.
       const double from = parameters.average_from * period_x - 1e-9 * period_x;
       const double to   = parameters.average_to * period_x + 1e-9 * period_x;
-      std::array<double, 4> sums = {{0.0, 0.0, 0.0, 0.0}};
+      std::array<double, 4> sums    = {{0.0, 0.0, 0.0, 0.0}};
       double                covered = 0.0;
       for (unsigned int k = 1; k < drag_rows.size(); ++k)
         {
@@ -769,14 +780,15 @@ namespace surfin
             sums[c] += 0.5 * (a[c + 1] + b[c + 1]) * w;
         }
       if (covered <= 0.0)
-        throw std::runtime_error("the averaging window holds no drag increment");
-      result.mu_x          = sums[0] / covered;
-      result.mu_z          = sums[1] / covered;
-      result.mu_x_reaction = sums[2] / covered;
+        throw std::runtime_error(
+          "the averaging window holds no drag increment");
+      result.mu_x            = sums[0] / covered;
+      result.mu_z            = sums[1] / covered;
+      result.mu_x_reaction   = sums[2] / covered;
       result.friction_factor = sums[3] / covered;
-      result.mu_res    = std::hypot(result.mu_x, result.mu_z);
-      result.alpha_res = std::atan2(result.mu_z, result.mu_x) * 180.0 /
-                         3.14159265358979323846;
+      result.mu_res          = std::hypot(result.mu_x, result.mu_z);
+      result.alpha_res =
+        std::atan2(result.mu_z, result.mu_x) * 180.0 / 3.14159265358979323846;
 
       result.volume_per_cycle = volume;
       double grid_volume      = 0.0;
@@ -793,10 +805,8 @@ namespace surfin
     {
       const dealii::QGauss<dim> quadrature(2);
       const dealii::QGauss<dim> center(1);
-      dealii::FEValues<dim>     fe_values(fe,
-                                      quadrature,
-                                      dealii::update_gradients |
-                                        dealii::update_JxW_values);
+      dealii::FEValues<dim>     fe_values(
+        fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
       dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
       const unsigned int    n_q = quadrature.size();
       dealii::Vector<double> von_mises(triangulation.n_active_cells()),
@@ -815,24 +825,27 @@ namespace surfin
           const unsigned int c = cell->active_cell_index();
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const auto &state = accepted.plastic[c * n_q + q];
+              const auto                &state = accepted.plastic[c * n_q + q];
               const dealii::Tensor<2, 3> F =
                 element->modified_deformation_gradient(gradients, u_cell, q);
               const dealii::Tensor<2, 3> sigma =
                 material->piola_stress(F, state) * transpose(F) /
                 determinant(F);
               const dealii::Tensor<2, 3> s =
-                sigma - trace(sigma) / 3.0 * dealii::Tensor<2, 3>(
-                                               dealii::unit_symmetric_tensor<3>());
+                sigma -
+                trace(sigma) / 3.0 *
+                  dealii::Tensor<2, 3>(dealii::unit_symmetric_tensor<3>());
               von_mises[c] += std::sqrt(1.5 * scalar_product(s, s)) / n_q;
               plastic_strain[c] += state.eps_p / n_q;
             }
         }
       dealii::DataOut<dim> data_out;
       data_out.attach_dof_handler(dof_handler);
-      std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>
-        interpretation(dim,
-                       dealii::DataComponentInterpretation::component_is_part_of_vector);
+      std::vector<
+        dealii::DataComponentInterpretation::DataComponentInterpretation>
+        interpretation(
+          dim,
+          dealii::DataComponentInterpretation::component_is_part_of_vector);
       data_out.add_data_vector(accepted.solution,
                                std::vector<std::string>(dim, "displacement"),
                                dealii::DataOut<dim>::type_dof_data,
@@ -870,9 +883,9 @@ namespace surfin
       const unsigned int n_z =
         dim == 3 ? static_cast<unsigned int>(std::lround(
                      period_z / (tool_surface->grid_node(1)[dim - 2] -
-                                 tool_surface->grid_node(0)[dim - 2]))) :
-                   1;
-      const unsigned int n_x = n / n_z;
+                                 tool_surface->grid_node(0)[dim - 2])))
+                 : 1;
+      const unsigned int                       n_x = n / n_z;
       std::vector<std::array<unsigned int, 4>> cells;
       for (unsigned int ix = 0; ix + 1 < n_x; ++ix)
         for (unsigned int iz = 0; iz < (dim == 3 ? n_z - 1 : 1); ++iz)
@@ -881,12 +894,14 @@ namespace surfin
                             (ix + 1) * n_z + iz + 1,
                             ix * n_z + iz + 1}});
       std::ofstream vtu(stem + ".vtu");
-      vtu << std::setprecision(12)
-          << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
-             "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
-          << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\""
-          << cells.size() << "\">\n<Points>\n<DataArray type=\"Float64\" "
-             "NumberOfComponents=\"3\" format=\"ascii\">\n";
+      vtu
+        << std::setprecision(12)
+        << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" "
+           "version=\"0.1\" byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n"
+        << "<Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\""
+        << cells.size()
+        << "\">\n<Points>\n<DataArray type=\"Float64\" "
+           "NumberOfComponents=\"3\" format=\"ascii\">\n";
       for (unsigned int i = 0; i < n; ++i)
         {
           const auto p = tool_surface->point(tool_surface->grid_node(i));
@@ -943,8 +958,8 @@ namespace surfin
               << r.mu_res << ',' << r.alpha_res << ',' << r.friction_factor
               << ',' << r.mu_x_reaction << ',' << r.max_depth_per_cycle << ','
               << r.max_wear_depth << ',' << r.volume_per_cycle << ','
-              << r.increments << ',' << r.newton_iterations << ','
-              << r.cutbacks << '\n';
+              << r.increments << ',' << r.newton_iterations << ',' << r.cutbacks
+              << '\n';
       }
 
     } // namespace
@@ -981,8 +996,8 @@ namespace surfin
       std::ifstream     in(file, std::ios::binary);
       if (!in)
         return false;
-      std::uint64_t magic = 0;
-      std::uint32_t file_dim = 0;
+      std::uint64_t       magic    = 0;
+      std::uint32_t       file_dim = 0;
       std::vector<double> depth;
       base::read_binary(in, magic);
       base::read_binary(in, file_dim);
@@ -1024,14 +1039,14 @@ namespace surfin
                 << " contact points, F_ext = " << applied_force
                 << (dim == 2 ? " N/mm" : " N") << std::endl;
 
-      std::string stop_reason = "target cycles reached";
+      std::string                  stop_reason = "target cycles reached";
       dealii::Timer                wall;
       unsigned int                 done = 0;
       const base::InterruptHandler interrupt_handler;
       auto summarise = [&](const bool completed, const std::string &reason) {
         std::ofstream out(dir + "/summary.json");
-        const auto    times =
-          computing_timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+        const auto    times = computing_timer.get_summary_data(
+          dealii::TimerOutput::total_wall_time);
         auto time_of = [&](const std::string &section) {
           const auto it = times.find(section);
           return it == times.end() ? 0.0 : it->second;
@@ -1115,8 +1130,9 @@ namespace surfin
               depth[i]  = nodal_volume[i] / tool_surface->grid_node_area(i);
               max_depth = std::max(max_depth, depth[i]);
             }
-          const double remaining = std::round(parameters.target_cycles - cycles);
-          double       M         = remaining;
+          const double remaining =
+            std::round(parameters.target_cycles - cycles);
+          double M = remaining;
           if (max_depth > 0.0)
             M = std::floor(parameters.maximum_depth_ratio *
                            parameters.element_size / max_depth);
@@ -1145,8 +1161,8 @@ namespace surfin
           if (dim == 3)
             std::cout << ", mu_z = " << result.mu_z;
           std::cout << std::defaultfloat << std::setprecision(4)
-                    << ", max wear depth = " << result.max_wear_depth
-                    << " mm, " << result.increments << " increments, "
+                    << ", max wear depth = " << result.max_wear_depth << " mm, "
+                    << result.increments << " increments, "
                     << result.newton_iterations << " Newton, "
                     << result.cutbacks << " cut-backs, ETA "
                     << std::setprecision(3) << left << " s" << std::endl;

@@ -195,37 +195,40 @@ namespace surfin
     {
       in_subsection(prm, "tool", [&]() { tool.parse_parameters(prm, dim); });
       in_subsection(prm, "sheet", [&]() {
-        element_size           = get_positive_double(prm, "element size");
-        contact_element_factor = get_positive_double(prm, "contact element factor");
-        top_element_factor     = get_positive_double(prm, "top element factor");
-        height_factor          = get_positive_double(prm, "height factor");
+        element_size = get_positive_double(prm, "element size");
+        contact_element_factor =
+          get_positive_double(prm, "contact element factor");
+        top_element_factor = get_positive_double(prm, "top element factor");
+        height_factor      = get_positive_double(prm, "height factor");
         in_subsection(prm, "material", [&]() {
           material.parse_parameters(prm);
         });
         const double lambda = tool.period_x();
-        require_parameter(lambda / (contact_element_factor * element_size) >=
-                            4.0 - 1e-12,
-                          "element size",
-                          "gives fewer than 4 elements per wavelength (lambda "
-                          "= " + std::to_string(lambda) + " mm, contact "
-                          "elements of " +
-                            std::to_string(contact_element_factor *
-                                           element_size) +
-                            " mm)");
+        require_parameter(
+          lambda / (contact_element_factor * element_size) >= 4.0 - 1e-12,
+          "element size",
+          "gives fewer than 4 elements per wavelength (lambda "
+          "= " +
+            std::to_string(lambda) +
+            " mm, contact "
+            "elements of " +
+            std::to_string(contact_element_factor * element_size) + " mm)");
       });
-      const double yield_stress = material.model == "J2 plasticity" ?
-                                    material.hardening.initial_yield_stress :
-                                    0.0;
+      const double yield_stress = material.model == "J2 plasticity"
+                                    ? material.hardening.initial_yield_stress
+                                    : 0.0;
       in_subsection(prm, "contact", [&]() {
         friction.parse_parameters(prm, yield_stress);
-        require_parameter(friction.type == materials::FrictionLaw::Type::coulomb ||
+        require_parameter(friction.type ==
+                              materials::FrictionLaw::Type::coulomb ||
                             yield_stress > 0.0,
                           "law",
                           "needs k_f from a J2 plasticity sheet material");
-        penalty_factor        = get_positive_double(prm, "penalty factor");
-        penetration_tolerance = get_positive_double(prm, "penetration tolerance");
-        max_uzawa_iterations  = prm.get_integer("max Uzawa iterations");
-        contact_points        = prm.get_integer("points per face direction");
+        penalty_factor = get_positive_double(prm, "penalty factor");
+        penetration_tolerance =
+          get_positive_double(prm, "penetration tolerance");
+        max_uzawa_iterations = prm.get_integer("max Uzawa iterations");
+        contact_points       = prm.get_integer("points per face direction");
       });
       in_subsection(prm, "load", [&]() {
         contact_pressure = prm.get_double("contact pressure");
@@ -253,13 +256,13 @@ namespace surfin
                           "in [0, drag periods] and be non-empty");
       });
       in_subsection(prm, "wear", [&]() {
-        archard_law = prm.get("law") == "dissipation" ? ArchardLaw::dissipation :
-                                                        ArchardLaw::pressure;
+        archard_law = prm.get("law") == "dissipation" ? ArchardLaw::dissipation
+                                                      : ArchardLaw::pressure;
         wear_coefficient = prm.get_double("coefficient");
         require_parameter(wear_coefficient >= 0.0,
                           "coefficient",
-                          "must not be negative (is " +
-                            prm.get("coefficient") + " mm^2/N)");
+                          "must not be negative (is " + prm.get("coefficient") +
+                            " mm^2/N)");
         maximum_depth_ratio = prm.get_double("maximum depth ratio");
         require_parameter(maximum_depth_ratio > 0.0 &&
                             maximum_depth_ratio <= 1.0,
@@ -269,13 +272,15 @@ namespace surfin
         target_cycles = prm.get_double("target cycles");
         require_parameter(target_cycles >= 1.0,
                           "target cycles",
-                          "must be at least 1 (is " +
-                            prm.get("target cycles") + ")");
+                          "must be at least 1 (is " + prm.get("target cycles") +
+                            ")");
         max_passovers       = prm.get_integer("max passovers");
         grid_spacing_factor = get_positive_double(prm, "grid spacing factor");
         require_parameter(archard_law == ArchardLaw::dissipation ||
-                            friction.type == materials::FrictionLaw::Type::coulomb ||
-                            friction.type == materials::FrictionLaw::Type::combined,
+                            friction.type ==
+                              materials::FrictionLaw::Type::coulomb ||
+                            friction.type ==
+                              materials::FrictionLaw::Type::combined,
                           "law",
                           "pressure needs a Coulomb coefficient mu for K~ = "
                           "mu K");

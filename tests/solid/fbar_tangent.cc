@@ -21,8 +21,10 @@ using namespace surfin;
 
 template <int dim>
 void
-check(std::ostream &out, const materials::SolidMaterialParameters &parameters,
-      const char *name, const double load)
+check(std::ostream                             &out,
+      const materials::SolidMaterialParameters &parameters,
+      const char                               *name,
+      const double                              load)
 {
   dealii::Triangulation<dim> tria;
   dealii::GridGenerator::hyper_cube(tria, 0.0, 1.0);
@@ -39,7 +41,8 @@ check(std::ostream &out, const materials::SolidMaterialParameters &parameters,
   dealii::DoFHandler<dim>     dof_handler(tria);
   dof_handler.distribute_dofs(fe);
   const dealii::QGauss<dim> quadrature(2), center(1);
-  dealii::FEValues<dim> values(fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
+  dealii::FEValues<dim>     values(
+    fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
   dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
   values.reinit(dof_handler.begin_active());
   center_values.reinit(dof_handler.begin_active());
@@ -60,7 +63,7 @@ check(std::ostream &out, const materials::SolidMaterialParameters &parameters,
   for (const auto &s : updated)
     plastic = std::max(plastic, s.eps_p);
 
-  double error = 0.0, scale = 0.0;
+  double       error = 0.0, scale = 0.0;
   const double h = 1e-7;
   for (unsigned int j = 0; j < n; ++j)
     {
@@ -72,8 +75,8 @@ check(std::ostream &out, const materials::SolidMaterialParameters &parameters,
       for (unsigned int i = 0; i < n; ++i)
         {
           const double fd = (rp[i] - rm[i]) / (2 * h);
-          error = std::max(error, std::abs(fd - K(i, j)));
-          scale = std::max(scale, std::abs(fd));
+          error           = std::max(error, std::abs(fd - K(i, j)));
+          scale           = std::max(scale, std::abs(fd));
         }
     }
   out << dim << "d " << name << (plastic > 0 ? " (plastic step)" : " (elastic)")
@@ -84,15 +87,15 @@ check(std::ostream &out, const materials::SolidMaterialParameters &parameters,
 int
 main()
 {
-  std::ofstream out("output");
+  std::ofstream                      out("output");
   materials::SolidMaterialParameters neo_hooke;
-  neo_hooke.moduli.bulk_modulus  = 175000;
-  neo_hooke.moduli.shear_modulus = 80769.23;
+  neo_hooke.moduli.bulk_modulus         = 175000;
+  neo_hooke.moduli.shear_modulus        = 80769.23;
   materials::SolidMaterialParameters j2 = neo_hooke;
-  j2.model                               = "J2 plasticity";
-  j2.elastic_energy                      = materials::ElasticEnergy::abaqus_neo_hooke;
-  j2.hardening.initial_yield_stress      = 400;
-  j2.hardening.hardening_modulus         = 1000;
+  j2.model                              = "J2 plasticity";
+  j2.elastic_energy = materials::ElasticEnergy::abaqus_neo_hooke;
+  j2.hardening.initial_yield_stress = 400;
+  j2.hardening.hardening_modulus    = 1000;
   check<2>(out, neo_hooke, "Neo-Hooke", 0.1);
   check<3>(out, neo_hooke, "Neo-Hooke", 0.1);
   check<2>(out, j2, "J2 (3.24)", 0.01);

@@ -13,7 +13,8 @@
 namespace
 {
   void
-  case_with(const std::string &title, const std::string &file,
+  case_with(const std::string &title,
+            const std::string &file,
             const std::string &content)
   {
     std::ofstream(file) << content;
@@ -44,9 +45,11 @@ int
 main()
 {
   const std::string base = "subsection output\n  set directory = out\nend\n";
-  case_with("sliding angle above 90",
-            "angle.prm",
-            base + "set dimension = 3\nsubsection tool\n  set sliding angle = 95\nend\n");
+  case_with(
+    "sliding angle above 90",
+    "angle.prm",
+    base +
+      "set dimension = 3\nsubsection tool\n  set sliding angle = 95\nend\n");
   case_with("sliding angle other than 0 in 2d",
             "angle2d.prm",
             base + "subsection tool\n  set sliding angle = 45\nend\n");
@@ -55,7 +58,8 @@ main()
             base + "subsection load\n  set contact pressure = 0\nend\n");
   case_with("closing displacement upwards",
             "closing.prm",
-            base + "subsection load\n  set closing displacement = -1e-4\nend\n");
+            base +
+              "subsection load\n  set closing displacement = -1e-4\nend\n");
   case_with("fewer than 4 elements per wavelength",
             "elements.prm",
             base + "subsection sheet\n  set element size = 0.08\nend\n");
@@ -64,8 +68,7 @@ main()
             base + "subsection wear\n  set coefficient = -1e-9\nend\n");
   case_with("friction factor above 1",
             "factor.prm",
-            base + "subsection contact\n  set law = combined\n  set friction factor = 1.5\nend\n");
-  case_with("a valid scene",
-            "valid.prm",
-            base);
+            base + "subsection contact\n  set law = combined\n  set friction "
+                   "factor = 1.5\nend\n");
+  case_with("a valid scene", "valid.prm", base);
 }

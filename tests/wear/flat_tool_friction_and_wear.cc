@@ -80,23 +80,28 @@ main()
       out << "mu_x within 0.5 % of 0.15: "
           << (std::abs(r.mu_x - mu) <= 0.005 * mu ? "yes" : "no")
           << "; reaction and contact tractions agree to 1e-6: "
-          << (std::abs(r.mu_x_reaction - r.mu_x) <= 1e-6 * r.mu_x ? "yes" : "no");
+          << (std::abs(r.mu_x_reaction - r.mu_x) <= 1e-6 * r.mu_x ? "yes"
+                                                                  : "no");
       const double expected =
         law == "dissipation" ? K * r.drag_work : mu * K * r.normal_sliding;
-      out << "; worn volume = " << (law == "dissipation" ? "K sum(F_T . s)" : "K~ sum(F_N |s|)")
+      out << "; worn volume = "
+          << (law == "dissipation" ? "K sum(F_T . s)" : "K~ sum(F_N |s|)")
           << " to 1e-6: "
-          << (std::abs(r.volume_per_cycle - expected) <= 1e-6 * expected ? "yes" : "no")
+          << (std::abs(r.volume_per_cycle - expected) <= 1e-6 * expected ? "yes"
+                                                                         : "no")
           << "; grid holds the deposited volume: "
           << (std::abs(r.grid_volume_per_cycle - r.volume_per_cycle) <=
-                  1e-12 * r.volume_per_cycle ?
-                "yes" :
-                "no")
-          << "; M max V_W <= delta_max l_e: " << (ratio <= 1.0 + 1e-12 ? "yes" : "no")
+                  1e-12 * r.volume_per_cycle
+                ? "yes"
+                : "no")
+          << "; M max V_W <= delta_max l_e: "
+          << (ratio <= 1.0 + 1e-12 ? "yes" : "no")
           << "; periodic unknowns match: " << (mismatch <= 1e-14 ? "yes" : "no")
           << '\n';
-      std::cout << std::setprecision(12) << law << ": mu_x " << r.mu_x << " reaction " << r.mu_x_reaction
-                << " volume " << r.volume_per_cycle << " expected " << expected
-                << " grid " << r.grid_volume_per_cycle << " ratio " << ratio
-                << " mismatch " << mismatch << std::endl;
+      std::cout << std::setprecision(12) << law << ": mu_x " << r.mu_x
+                << " reaction " << r.mu_x_reaction << " volume "
+                << r.volume_per_cycle << " expected " << expected << " grid "
+                << r.grid_volume_per_cycle << " ratio " << ratio << " mismatch "
+                << mismatch << std::endl;
     }
 }

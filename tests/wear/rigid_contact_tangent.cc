@@ -14,12 +14,13 @@ using namespace surfin;
 
 template <int dim>
 void
-check(std::ostream &out, const materials::FrictionLaw &friction,
-      const double angle)
+check(std::ostream                 &out,
+      const materials::FrictionLaw &friction,
+      const double                  angle)
 {
   wear::ToolSurfaceParameters parameters;
   parameters.sliding_angle = angle;
-  const wear::ToolSurface<dim> tool(parameters, 0.005);
+  const wear::ToolSurface<dim>         tool(parameters, 0.005);
   const wear::RigidSurfaceContact<dim> contact(tool, friction, 1e7, 1e7);
 
   struct Case
@@ -43,14 +44,14 @@ check(std::ostream &out, const materials::FrictionLaw &friction,
         xi[dim - 2] = x[dim - 1];
       x[1] = tool.height(xi) + c.dy;
       wear::ContactPointHistory<dim> old;
-      old.position    = x;
+      old.position = x;
       old.position[0] -= c.slip;
-      old.multiplier  = 5.0;
+      old.multiplier             = 5.0;
       old.tangential_traction[0] = -1.0;
 
       const auto   response = contact.evaluate(x, old);
       double       error = 0.0, scale = 1e-300;
-      const double h     = 1e-9;
+      const double h = 1e-9;
       for (unsigned int j = 0; j < dim; ++j)
         {
           dealii::Point<dim> xp = x, xm = x;
@@ -61,8 +62,9 @@ check(std::ostream &out, const materials::FrictionLaw &friction,
           for (unsigned int i = 0; i < dim; ++i)
             {
               const double fd = (tp[i] - tm[i]) / (2 * h);
-              error = std::max(error,
-                               std::abs(fd - response.traction_derivative[i][j]));
+              error =
+                std::max(error,
+                         std::abs(fd - response.traction_derivative[i][j]));
               scale = std::max(scale, std::abs(fd));
             }
         }
@@ -77,7 +79,7 @@ check(std::ostream &out, const materials::FrictionLaw &friction,
 int
 main()
 {
-  std::ofstream out("output");
+  std::ofstream          out("output");
   materials::FrictionLaw coulomb;
   coulomb.coefficient = 0.15;
   materials::FrictionLaw combined;

@@ -67,12 +67,12 @@ namespace surfin
        * std::domain_error (J <= 0) for a step that must be cut.
        */
       void
-      cell_system(const FBarCellGradients<dim>             &gradients,
-                  const dealii::Vector<double>              &u_cell,
+      cell_system(const FBarCellGradients<dim>               &gradients,
+                  const dealii::Vector<double>               &u_cell,
                   const std::vector<materials::PlasticState> &old,
                   std::vector<materials::PlasticState>       &updated,
-                  dealii::Vector<double>                    &residual,
-                  dealii::FullMatrix<double>                *tangent) const;
+                  dealii::Vector<double>                     &residual,
+                  dealii::FullMatrix<double>                 *tangent) const;
 
       /// F_bar at quadrature point @p q (3x3; plane strain in 2d).
       dealii::Tensor<2, 3>

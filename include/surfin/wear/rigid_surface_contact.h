@@ -64,13 +64,13 @@ namespace surfin
     class RigidSurfaceContact
     {
     public:
-      RigidSurfaceContact(const ToolSurface<dim>         &surface,
+      RigidSurfaceContact(const ToolSurface<dim>       &surface,
                           const materials::FrictionLaw &friction,
                           const double                  normal_penalty,
                           const double                  tangential_penalty);
 
       ContactPointResponse<dim>
-      evaluate(const dealii::Point<dim>        &x,
+      evaluate(const dealii::Point<dim>       &x,
                const ContactPointHistory<dim> &old) const;
 
       /// The closest point of the surface to @p x (Newton from the

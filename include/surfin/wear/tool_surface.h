@@ -138,14 +138,18 @@ namespace surfin
       std::vector<double>   wear_depth_values;
 
       double
-      initial_height(const SurfacePoint &xi, const unsigned int derivative,
-                     const unsigned int a = 0, const unsigned int b = 0) const;
+      initial_height(const SurfacePoint &xi,
+                     const unsigned int  derivative,
+                     const unsigned int  a = 0,
+                     const unsigned int  b = 0) const;
 
       /// Interpolated wear and its derivatives: order 0 value, 1 the
       /// gradient component a, 2 the hessian component (a, b).
       double
-      interpolated_wear(const SurfacePoint &xi, const unsigned int order,
-                        const unsigned int a = 0, const unsigned int b = 0) const;
+      interpolated_wear(const SurfacePoint &xi,
+                        const unsigned int  order,
+                        const unsigned int  a = 0,
+                        const unsigned int  b = 0) const;
     };
   } // namespace wear
 } // namespace surfin

@@ -37,17 +37,17 @@ namespace surfin
       ToolSurfaceParameters tool;
 
       // sheet
-      double element_size           = 0.01;
-      double contact_element_factor = 0.8;
-      double top_element_factor     = 3.0;
-      double height_factor          = 0.75;
+      double                             element_size           = 0.01;
+      double                             contact_element_factor = 0.8;
+      double                             top_element_factor     = 3.0;
+      double                             height_factor          = 0.75;
       materials::SolidMaterialParameters material;
 
       // contact
       materials::FrictionLaw friction;
-      double                 penalty_factor      = 10.0;
+      double                 penalty_factor        = 10.0;
       double                 penetration_tolerance = 1e-3;
-      unsigned int           max_uzawa_iterations = 10;
+      unsigned int           max_uzawa_iterations  = 10;
       unsigned int           contact_points        = 3;
 
       // load
@@ -61,12 +61,12 @@ namespace surfin
       double       average_to           = 2.0;
 
       // wear
-      ArchardLaw   archard_law          = ArchardLaw::dissipation;
-      double       wear_coefficient     = 1e-9;
-      double       maximum_depth_ratio  = 0.02;
-      double       target_cycles        = 300000.0;
-      unsigned int max_passovers        = 1000;
-      double       grid_spacing_factor  = 0.5;
+      ArchardLaw   archard_law         = ArchardLaw::dissipation;
+      double       wear_coefficient    = 1e-9;
+      double       maximum_depth_ratio = 0.02;
+      double       target_cycles       = 300000.0;
+      unsigned int max_passovers       = 1000;
+      double       grid_spacing_factor = 0.5;
 
       // solver
       unsigned int max_newton_iterations = 25;
@@ -74,9 +74,9 @@ namespace surfin
       unsigned int max_cutbacks          = 6;
 
       // output
-      std::string  output_directory = "output/wear_runover";
-      unsigned int sheet_vtu_every  = 0;
-      bool         resume           = false;
+      std::string  output_directory     = "output/wear_runover";
+      unsigned int sheet_vtu_every      = 0;
+      bool         resume               = false;
       unsigned int stop_after_passovers = 0;
 
       static void
@@ -88,13 +88,13 @@ namespace surfin
     /// The effective friction and wear of one passover.
     struct PassoverResult
     {
-      unsigned int passover       = 0;
-      double       cycles_before  = 0.0;
-      double       upscaling      = 0.0;
-      double       mu_x           = 0.0;
-      double       mu_z           = 0.0;
-      double       mu_res         = 0.0;
-      double       alpha_res      = 0.0;
+      unsigned int passover        = 0;
+      double       cycles_before   = 0.0;
+      double       upscaling       = 0.0;
+      double       mu_x            = 0.0;
+      double       mu_z            = 0.0;
+      double       mu_res          = 0.0;
+      double       alpha_res       = 0.0;
       double       friction_factor = 0.0;
       /// Largest depth one cycle of this passover wears, and the largest
       /// accumulated depth after its geometry update.
@@ -102,16 +102,16 @@ namespace surfin
       double max_wear_depth      = 0.0;
       /// Worn volume of one cycle: summed over the contact contributions,
       /// and as deposited on the tool's grid (equal up to round-off).
-      double volume_per_cycle       = 0.0;
-      double grid_volume_per_cycle  = 0.0;
+      double volume_per_cycle      = 0.0;
+      double grid_volume_per_cycle = 0.0;
       /// Sum over the increments of F_T . s and F_N |s|: F_T the reaction
       /// of the dragged top, F_N the normal force, s the mean slip of the
       /// contact surface in the increment.
-      double drag_work        = 0.0;
-      double normal_sliding   = 0.0;
+      double drag_work      = 0.0;
+      double normal_sliding = 0.0;
       /// Mean over the averaging window of F_x from the top's reaction
       /// (instead of the contact tractions).
-      double mu_x_reaction = 0.0;
+      double       mu_x_reaction = 0.0;
       unsigned int increments = 0, newton_iterations = 0, cutbacks = 0;
       /// Largest penetration of an accepted increment (mm).
       double max_penetration = 0.0;
@@ -172,7 +172,7 @@ namespace surfin
       periodicity_mismatch() const;
 
     private:
-      WearRunoverParameters parameters;
+      WearRunoverParameters     parameters;
       dealii::ParameterHandler &prm;
 
       std::unique_ptr<ToolSurface<dim>>         tool_surface;
@@ -187,9 +187,9 @@ namespace surfin
       /// Periodicity and the tie of the top's u_y to the master (to
       /// distribute a solution), and the same with the top's u_x (and, while
       /// the contact is closed, the master) fixed for the Newton updates.
-      dealii::AffineConstraints<double> solution_constraints;
-      dealii::AffineConstraints<double> update_constraints;
-      dealii::types::global_dof_index   master_dof = 0;
+      dealii::AffineConstraints<double>            solution_constraints;
+      dealii::AffineConstraints<double>            update_constraints;
+      dealii::types::global_dof_index              master_dof = 0;
       std::vector<dealii::types::global_dof_index> top_x_dofs;
       std::vector<bool>                            is_x_dof;
       std::vector<std::pair<dealii::types::global_dof_index,
@@ -214,12 +214,12 @@ namespace surfin
       /// The state of the sheet that an accepted increment changes.
       struct SheetState
       {
-        dealii::Vector<double>                 solution;
-        std::vector<materials::PlasticState>   plastic;
-        std::vector<ContactPointHistory<dim>>  contact;
+        dealii::Vector<double>                solution;
+        std::vector<materials::PlasticState>  plastic;
+        std::vector<ContactPointHistory<dim>> contact;
       };
-      SheetState accepted, trial;
-      std::vector<materials::PlasticState>  updated_plastic;
+      SheetState                             accepted, trial;
+      std::vector<materials::PlasticState>   updated_plastic;
       std::vector<ContactPointResponse<dim>> responses;
 
       /// Forces of the last assembly: the contact force on the sheet and
@@ -227,8 +227,8 @@ namespace surfin
       dealii::Tensor<1, dim> contact_force;
       double                 top_reaction_x = 0.0;
 
-      double period_x = 0.0, period_z = 0.0, area = 0.0;
-      double applied_force = 0.0;
+      double              period_x = 0.0, period_z = 0.0, area = 0.0;
+      double              applied_force = 0.0;
       dealii::TimerOutput computing_timer;
 
       void
@@ -244,18 +244,23 @@ namespace surfin
       /// Assembles the residual r = f_int - f_contact - f_ext (condensed
       /// into @p rhs) and, with @p with_matrix, the tangent.
       void
-      assemble(const double force, dealii::Vector<double> &rhs,
-               const bool with_matrix);
+      assemble(const double            force,
+               dealii::Vector<double> &rhs,
+               const bool              with_matrix);
       /// Newton (inside Uzawa) for the trial state; false if it fails.
       bool
-      solve(const double force, const bool fix_master,
+      solve(const double  force,
+            const bool    fix_master,
             unsigned int &newton_iterations);
       PassoverResult
-      run_passover(const unsigned int passover, const double cycles,
-                   std::vector<double> &nodal_volume, std::ostream &csv);
+      run_passover(const unsigned int   passover,
+                   const double         cycles,
+                   std::vector<double> &nodal_volume,
+                   std::ostream        &csv);
       void
-      accept_increment(std::vector<double> &nodal_volume, double &volume,
-                       PassoverResult &result);
+      accept_increment(std::vector<double> &nodal_volume,
+                       double              &volume,
+                       PassoverResult      &result);
       void
       write_sheet_vtu(const std::string &name) const;
       void
@@ -265,7 +270,8 @@ namespace surfin
                     const double                       cycles,
                     const std::vector<PassoverResult> &results) const;
       bool
-      read_restart(unsigned int &passover, double &cycles,
+      read_restart(unsigned int                &passover,
+                   double                      &cycles,
                    std::vector<PassoverResult> &results);
     };
   } // namespace wear
