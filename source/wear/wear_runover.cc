@@ -149,26 +149,14 @@ namespace surfin
     template <int dim>
     void
     WearRunover<dim>::make_constraints(
-      dealii::AffineConstraints<double> &constraints,
-      const bool                         for_updates,
-      const bool                         fix_master) const
+      const dealii::AffineConstraints<double> &periodicity,
+      dealii::AffineConstraints<double>       &constraints,
+      const bool                               for_updates,
+      const bool                               fix_master) const
     {
       constraints.clear();
-      std::vector<dealii::GridTools::PeriodicFacePair<
-        typename dealii::DoFHandler<dim>::cell_iterator>>
-        faces;
-      dealii::GridTools::collect_periodic_faces(dof_handler, 0, 1, 0, faces);
-      if (dim == 3)
-        dealii::GridTools::collect_periodic_faces(
-          dof_handler, 4, 5, dim - 1, faces);
-      dealii::DoFTools::make_periodicity_constraints<dim, dim>(faces,
-                                                               constraints);
-      const dealii::FEValuesExtractors::Scalar y(1);
-      const dealii::IndexSet                   top_y =
-        dealii::DoFTools::extract_boundary_dofs(dof_handler,
-                                                fe.component_mask(y),
-                                                {3});
-      for (const auto dof : top_y)
+      constraints.merge(periodicity);
+      for (const auto dof : top_y_dofs)
         if (dof != master_dof && !constraints.is_constrained(dof))
           {
             constraints.add_line(dof);
@@ -198,16 +186,19 @@ namespace surfin
         dealii::DoFTools::extract_boundary_dofs(dof_handler,
                                                 fe.component_mask(x),
                                                 {3});
+      const dealii::IndexSet top_y =
+        dealii::DoFTools::extract_boundary_dofs(dof_handler,
+                                                fe.component_mask(y),
+                                                {3});
       top_x_dofs.assign(top_x.begin(), top_x.end());
+      top_y_dofs.assign(top_y.begin(), top_y.end());
       is_x_dof.assign(dof_handler.n_dofs(), false);
       for (const auto dof :
            dealii::DoFTools::extract_dofs(dof_handler, fe.component_mask(x)))
         is_x_dof[dof] = true;
 
-      // The master carrying the top's u_y: the first top u_y that
-      // periodicity leaves free.
+      dealii::AffineConstraints<double> periodicity;
       {
-        dealii::AffineConstraints<double> periodic;
         std::vector<dealii::GridTools::PeriodicFacePair<
           typename dealii::DoFHandler<dim>::cell_iterator>>
           faces;
@@ -216,30 +207,32 @@ namespace surfin
           dealii::GridTools::collect_periodic_faces(
             dof_handler, 4, 5, dim - 1, faces);
         dealii::DoFTools::make_periodicity_constraints<dim, dim>(faces,
-                                                                 periodic);
-        periodic.close();
-        periodic_pairs.clear();
-        for (const auto &line : periodic.get_lines())
-          if (line.entries.size() == 1 && line.entries[0].second == 1.0)
-            periodic_pairs.emplace_back(line.index, line.entries[0].first);
-        const dealii::IndexSet top_y =
-          dealii::DoFTools::extract_boundary_dofs(dof_handler,
-                                                  fe.component_mask(y),
-                                                  {3});
-        master_dof = dealii::numbers::invalid_dof_index;
-        for (const auto dof : top_y)
-          if (!periodic.is_constrained(dof))
-            {
-              master_dof = dof;
-              break;
-            }
+                                                                 periodicity);
+        periodicity.close();
       }
-      make_constraints(solution_constraints, false, false);
+      periodic_pairs.clear();
+      for (const auto &line : periodicity.get_lines())
+        if (line.entries.size() == 1 && line.entries[0].second == 1.0)
+          periodic_pairs.emplace_back(line.index, line.entries[0].first);
+      // The master carrying the top's u_y: the first top u_y that
+      // periodicity leaves free.
+      master_dof = dealii::numbers::invalid_dof_index;
+      for (const auto dof : top_y_dofs)
+        if (!periodicity.is_constrained(dof))
+          {
+            master_dof = dof;
+            break;
+          }
+      make_constraints(periodicity, solution_constraints, false, false);
+      make_constraints(periodicity, force_control_constraints, true, false);
+      make_constraints(periodicity, closing_constraints, true, true);
+      newton_constraints = &force_control_constraints;
 
-      dealii::AffineConstraints<double> all;
-      make_constraints(all, true, false);
       dealii::DynamicSparsityPattern dsp(dof_handler.n_dofs());
-      dealii::DoFTools::make_sparsity_pattern(dof_handler, dsp, all, false);
+      dealii::DoFTools::make_sparsity_pattern(dof_handler,
+                                              dsp,
+                                              force_control_constraints,
+                                              false);
       sparsity_pattern.copy_from(dsp);
       system_matrix.reinit(sparsity_pattern);
 
@@ -299,6 +292,19 @@ namespace surfin
 
 
     template <int dim>
+    dealii::Point<dim>
+    WearRunover<dim>::contact_point_position(const ContactFace &face,
+                                             const unsigned int q) const
+    {
+      dealii::Point<dim> x = face.reference_points[q];
+      for (unsigned int i = 0; i < face.dofs.size(); ++i)
+        x[fe.system_to_component_index(i).first] +=
+          face.shape[q][i] * trial.solution[face.dofs[i]];
+      return x;
+    }
+
+
+    template <int dim>
     void
     WearRunover<dim>::assemble(const double            force,
                                dealii::Vector<double> &rhs,
@@ -346,10 +352,10 @@ namespace surfin
           for (unsigned int i = 0; i < n_dofs; ++i)
             full_residual[dofs[i]] += r_cell[i];
           if (with_matrix)
-            update_constraints.distribute_local_to_global(
+            newton_constraints->distribute_local_to_global(
               K_cell, r_cell, dofs, system_matrix, rhs);
           else
-            update_constraints.distribute_local_to_global(r_cell, dofs, rhs);
+            newton_constraints->distribute_local_to_global(r_cell, dofs, rhs);
         }
 
       contact_force      = 0;
@@ -361,10 +367,7 @@ namespace surfin
           K_cell.reinit(n, n);
           for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
             {
-              dealii::Point<dim> x = face.reference_points[q];
-              for (unsigned int i = 0; i < n; ++i)
-                x[fe.system_to_component_index(i).first] +=
-                  face.shape[q][i] * trial.solution[face.dofs[i]];
+              const dealii::Point<dim> x = contact_point_position(face, q);
               ContactPointHistory<dim> history = accepted.contact[point];
               history.multiplier = trial.contact[point].multiplier;
               const ContactPointResponse<dim> response =
@@ -392,16 +395,16 @@ namespace surfin
           for (unsigned int i = 0; i < n; ++i)
             full_residual[face.dofs[i]] += r_cell[i];
           if (with_matrix)
-            update_constraints.distribute_local_to_global(
+            newton_constraints->distribute_local_to_global(
               K_cell, r_cell, face.dofs, system_matrix, rhs);
           else
-            update_constraints.distribute_local_to_global(r_cell,
-                                                          face.dofs,
-                                                          rhs);
+            newton_constraints->distribute_local_to_global(r_cell,
+                                                           face.dofs,
+                                                           rhs);
         }
 
       // F_ext presses down on the master: r = ... - f_ext = ... + force.
-      if (!update_constraints.is_constrained(master_dof))
+      if (!newton_constraints->is_constrained(master_dof))
         rhs[master_dof] += force;
       full_residual[master_dof] += force;
 
@@ -417,7 +420,8 @@ namespace surfin
                             const bool    fix_master,
                             unsigned int &newton_iterations)
     {
-      make_constraints(update_constraints, true, fix_master);
+      newton_constraints =
+        fix_master ? &closing_constraints : &force_control_constraints;
       const double tolerance = parameters.force_tolerance * applied_force;
       dealii::Vector<double> rhs, update(dof_handler.n_dofs());
       const double           max_penetration =
@@ -447,7 +451,7 @@ namespace surfin
                     direct.vmult(update, rhs);
                   }
                   update *= -1.0;
-                  update_constraints.distribute(update);
+                  newton_constraints->distribute(update);
                   ++newton_iterations;
                   // Backtracking line search on the residual norm: contact
                   // status, stick/slip and plastic loading switch inside a
@@ -521,10 +525,6 @@ namespace surfin
           {
             const ContactPointResponse<dim> &response = responses[point];
             ContactPointHistory<dim>        &history  = trial.contact[point];
-            dealii::Point<dim>               x = face.reference_points[q];
-            for (unsigned int i = 0; i < face.dofs.size(); ++i)
-              x[fe.system_to_component_index(i).first] +=
-                face.shape[q][i] * trial.solution[face.dofs[i]];
             if (response.active)
               {
                 // Friction dissipates -t_T . s per reference area of the
@@ -551,7 +551,7 @@ namespace surfin
                 history.tangential_traction = 0;
                 history.multiplier          = 0.0;
               }
-            history.position = x;
+            history.position = contact_point_position(face, q);
           }
       if (contact_area > 0.0)
         {

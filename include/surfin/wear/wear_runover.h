@@ -185,12 +185,16 @@ namespace surfin
       dealii::DoFHandler<dim>    dof_handler;
 
       /// Periodicity and the tie of the top's u_y to the master (to
-      /// distribute a solution), and the same with the top's u_x (and, while
-      /// the contact is closed, the master) fixed for the Newton updates.
+      /// distribute a solution); the same with the top's u_x fixed for the
+      /// Newton updates under force control, and with the master fixed too
+      /// while the contact is closed by a displacement. All built once by
+      /// setup_system(); newton_constraints points at the one in use.
       dealii::AffineConstraints<double>            solution_constraints;
-      dealii::AffineConstraints<double>            update_constraints;
-      dealii::types::global_dof_index              master_dof = 0;
-      std::vector<dealii::types::global_dof_index> top_x_dofs;
+      dealii::AffineConstraints<double>            force_control_constraints;
+      dealii::AffineConstraints<double>            closing_constraints;
+      const dealii::AffineConstraints<double>     *newton_constraints = nullptr;
+      dealii::types::global_dof_index              master_dof         = 0;
+      std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs;
       std::vector<bool>                            is_x_dof;
       std::vector<std::pair<dealii::types::global_dof_index,
                             dealii::types::global_dof_index>>
@@ -236,9 +240,15 @@ namespace surfin
       void
       setup_system();
       void
-      make_constraints(dealii::AffineConstraints<double> &constraints,
-                       const bool                         for_updates,
-                       const bool                         fix_master) const;
+      make_constraints(const dealii::AffineConstraints<double> &periodicity,
+                       dealii::AffineConstraints<double>       &constraints,
+                       const bool                               for_updates,
+                       const bool fix_master) const;
+      /// Position x = X + u of contact point @p q of @p face in the trial
+      /// solution.
+      dealii::Point<dim>
+      contact_point_position(const ContactFace &face,
+                             const unsigned int q) const;
       void
       reset_sheet();
       /// Assembles the residual r = f_int - f_contact - f_ext (condensed
