@@ -77,12 +77,6 @@ namespace surfin
             squares.push_back(squares.back() * squares.back());
         }
 
-        const Tensor2 &
-        value() const
-        {
-          return squares.back();
-        }
-
         /// The Frechet derivative of exp at A along dA: the derivative of
         /// each term, T_k = T_{k-1} B / k, and of each squaring.
         Tensor2
@@ -334,12 +328,13 @@ namespace surfin
 
 
     /**
-     * The return map at one point (F, F_p, Delta eps_p): the intermediate
-     * quantities of the residual R = {F_p - exp(sqrt(3/2) Delta eps_p N) .
-     * F_p,n, (sqrt(3/2) ||dev M|| - sigma_y) / mu} and its analytical
-     * directional derivative, obtained by differentiating each step (F_e =
-     * F F_p^{-1}, C_e, the Mandel stress, its deviator and direction N, the
-     * exponential).
+     * The return map written in all ten unknowns (F_p, Delta eps_p), R =
+     * {F_p - exp(sqrt(3/2) Delta eps_p N) . F_p,n, (sqrt(3/2) ||dev M|| -
+     * sigma_y) / mu}, at one point: the intermediate quantities and the
+     * analytical directional derivative of R, obtained by differentiating
+     * each step (F_e = F F_p^{-1}, C_e, the Mandel stress, its deviator and
+     * direction N, the exponential). The consistent tangent needs dF_p/dF,
+     * which follows from these derivatives at the converged state.
      */
     class J2Plasticity::LocalProblem
     {
@@ -364,20 +359,6 @@ namespace surfin
       {
         if (!(determinant(F_e) > 0.0))
           throw std::domain_error("det F_e <= 0");
-      }
-
-      /// The ten residuals (R_F row-major, then the scaled yield function).
-      std::array<double, n_local>
-      residual() const
-      {
-        std::array<double, n_local> R;
-        const Tensor2               R_F = F_p - exponential.value() * old.F_p;
-        for (unsigned int i = 0; i < 9; ++i)
-          R[i] = R_F[i / 3][i % 3];
-        R[9] = (sqrt_3_2 * norm -
-                law.hardening_law.yield_stress(old.eps_p + delta_eps)) /
-               law.mu;
-        return R;
       }
 
       /// dR along (dF, dF_p, d Delta eps_p).
@@ -472,6 +453,129 @@ namespace surfin
     }
 
 
+    J2Plasticity::PrincipalReturn
+    J2Plasticity::principal_return_map(const std::array<double, 3> &eps_trial,
+                                       const double eps_p_old) const
+    {
+      // Unknowns x = (eps_1, eps_2, eps_3, Delta eps_p), residuals
+      //   R_a = eps_a - eps_trial,a + sqrt(3/2) Delta eps_p n_a(eps),
+      //   R_4 = (sqrt(3/2) |s(eps)| - sigma_y(eps_p,n + Delta eps_p)) / mu,
+      // s the principal deviatoric Mandel stresses, n = s / |s|. The start
+      // is the Hencky solution: the trial deviator scaled back onto the
+      // yield surface, which for elastic strains of metals (sigma_y / mu
+      // of 1e-3) is within a few per cent of the solution, however large
+      // the trial strain.
+      const double mean_trial =
+        (eps_trial[0] + eps_trial[1] + eps_trial[2]) / 3.0;
+      std::array<double, 3> dev_trial;
+      double                dev_trial_norm = 0.0;
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          dev_trial[a] = eps_trial[a] - mean_trial;
+          dev_trial_norm += dev_trial[a] * dev_trial[a];
+        }
+      dev_trial_norm = std::sqrt(dev_trial_norm);
+      const double yield_strain =
+        std::min(dev_trial_norm,
+                 hardening_law.yield_stress(eps_p_old) / (sqrt_3_2 * 2.0 * mu));
+      std::array<double, 4> x;
+      for (unsigned int a = 0; a < 3; ++a)
+        x[a] = mean_trial + dev_trial[a] * yield_strain / dev_trial_norm;
+      x[3] = (dev_trial_norm - yield_strain) / sqrt_3_2;
+
+      // Residual, and if @p jacobian is not null dR/dx.
+      PrincipalReturn result;
+      const auto      evaluate = [&](const std::array<double, 4> &y,
+                                dealii::FullMatrix<double>  *jacobian) {
+        Tensor2 C_e;
+        for (unsigned int a = 0; a < 3; ++a)
+          C_e[a][a] = std::exp(2.0 * y[a]);
+        const Tensor2 s      = deviator(mandel_stress(C_e));
+        double        s_norm = 0.0;
+        for (unsigned int a = 0; a < 3; ++a)
+          s_norm += s[a][a] * s[a][a];
+        s_norm = std::sqrt(s_norm);
+        for (unsigned int a = 0; a < 3; ++a)
+          result.direction[a] = s[a][a] / s_norm;
+        const double          eps_p = eps_p_old + y[3];
+        std::array<double, 4> R;
+        for (unsigned int a = 0; a < 3; ++a)
+          R[a] = y[a] - eps_trial[a] + sqrt_3_2 * y[3] * result.direction[a];
+        R[3] = (sqrt_3_2 * s_norm - hardening_law.yield_stress(eps_p)) / mu;
+        if (jacobian)
+          for (unsigned int b = 0; b < 3; ++b)
+            {
+              Tensor2 dC_e;
+              dC_e[b][b]       = 2.0 * C_e[b][b];
+              const Tensor2 ds = deviator(mandel_stress_derivative(C_e, dC_e));
+              double        n_ds = 0.0;
+              for (unsigned int c = 0; c < 3; ++c)
+                n_ds += result.direction[c] * ds[c][c];
+              for (unsigned int a = 0; a < 3; ++a)
+                (*jacobian)(a, b) = (a == b ? 1.0 : 0.0) +
+                                    sqrt_3_2 * y[3] *
+                                      (ds[a][a] - result.direction[a] * n_ds) /
+                                      s_norm;
+              (*jacobian)(3, b) = sqrt_3_2 * n_ds / mu;
+            }
+        if (jacobian)
+          {
+            for (unsigned int a = 0; a < 3; ++a)
+              (*jacobian)(a, 3) = sqrt_3_2 * result.direction[a];
+            (*jacobian)(3, 3) = -hardening_law.hardening_slope(eps_p) / mu;
+          }
+        double norm = 0.0;
+        for (const double r : R)
+          norm += r * r;
+        return std::make_pair(R, std::sqrt(norm));
+      };
+
+      // Newton with a backtracking line search on |R|; the residual is
+      // converged at the round-off of eps_trial.
+      const double tolerance =
+        1e-14 * std::max(1.0, std::abs(mean_trial) + dev_trial_norm);
+      dealii::FullMatrix<double> jacobian(4, 4), correction(4, 1);
+      auto [R, norm] = evaluate(x, &jacobian);
+      for (unsigned int iteration = 0; iteration < 30; ++iteration)
+        {
+          if (!std::isfinite(norm))
+            break;
+          if (norm <= tolerance)
+            {
+              result.delta_eps = x[3];
+              return result;
+            }
+          for (unsigned int i = 0; i < 4; ++i)
+            correction(i, 0) = -R[i];
+          solve_in_place(jacobian, correction);
+          double step = 1.0;
+          for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
+            {
+              std::array<double, 4> y = x;
+              for (unsigned int i = 0; i < 4; ++i)
+                y[i] += step * correction(i, 0);
+              const auto trial_evaluation = evaluate(y, nullptr);
+              if (trial_evaluation.second < norm || halving == 19)
+                {
+                  x = y;
+                  break;
+                }
+            }
+          const double previous_norm = norm;
+          std::tie(R, norm)          = evaluate(x, &jacobian);
+          // The residual stagnates at its round-off floor.
+          if (iteration > 2 && norm < 1e4 * tolerance &&
+              norm > 0.5 * previous_norm)
+            {
+              result.delta_eps = x[3];
+              return result;
+            }
+        }
+      throw ReturnMappingFailure(
+        "the return map of the J2 plasticity did not converge");
+    }
+
+
     bool
     J2Plasticity::update(const Tensor2      &F,
                          const PlasticState &old,
@@ -497,72 +601,36 @@ namespace surfin
       if (trial <= 1e-10 * std::max(hardening_law.yield_stress(old.eps_p), mu))
         return elastic_step();
 
-      // Start from the radial return estimate with the trial direction.
-      Tensor2 F_p;
-      double  delta_eps =
-        trial / (3.0 * mu + hardening_law.hardening_slope(old.eps_p));
-      {
-        const Tensor2 F_e   = F * invert(old.F_p);
-        const Tensor2 dev_M = deviator(mandel_stress(transpose(F_e) * F_e));
-        F_p = Exponential(sqrt_3_2 * delta_eps / dev_M.norm() * dev_M).value() *
-              old.F_p;
-      }
-
-      // Newton with the analytical Jacobian. R_F carries the round-off of
-      // |F_p,n|, so the tolerance is relative to it, and a residual that
-      // stops falling at its round-off floor counts as converged.
-      const double scale = std::max(1.0, old.F_p.norm());
-      // dR/dx: the derivatives along the ten unknowns.
-      const auto local_jacobian = [](const LocalProblem &problem) {
-        dealii::FullMatrix<double> jacobian(n_local, n_local);
-        for (unsigned int j = 0; j < n_local; ++j)
-          {
-            const auto dR = j < 9
-                              ? problem.derivative(Tensor2(), unit(j), 0.0)
-                              : problem.derivative(Tensor2(), Tensor2(), 1.0);
-            for (unsigned int i = 0; i < n_local; ++i)
-              jacobian(i, j) = dR[i];
-          }
-        return jacobian;
-      };
-      std::unique_ptr<LocalProblem> problem;
-      dealii::FullMatrix<double>    correction(n_local, 1);
-      bool                          converged     = false;
-      double                        previous_norm = 0;
-      for (unsigned int iteration = 0; iteration < 25; ++iteration)
-        {
-          problem =
-            std::make_unique<LocalProblem>(*this, F, old, F_p, delta_eps);
-          const auto R    = problem->residual();
-          double     norm = 0;
-          for (unsigned int i = 0; i < n_local; ++i)
-            {
-              correction(i, 0) = -R[i];
-              norm += R[i] * R[i];
-            }
-          norm = std::sqrt(norm);
-          if (!std::isfinite(norm))
-            break;
-          if (norm < 1e-13 * scale || (iteration > 2 && norm < 1e-9 * scale &&
-                                       norm > 0.5 * previous_norm))
-            {
-              converged = true;
-              break;
-            }
-          previous_norm                       = norm;
-          dealii::FullMatrix<double> jacobian = local_jacobian(*problem);
-          solve_in_place(jacobian, correction);
-          for (unsigned int i = 0; i < 9; ++i)
-            F_p[i / 3][i % 3] += correction(i, 0);
-          delta_eps += correction(9, 0);
-        }
-      if (!converged)
-        throw ReturnMappingFailure(
-          "the return map of the J2 plasticity did not converge");
+      // The return map in the principal axes of the trial C_e. The elastic
+      // energy is isotropic, so the solution of {F_p = exp(sqrt(3/2) Delta
+      // eps_p N) . F_p,n, Phi = 0} has N coaxial with C_e,trial = F_p,n^{-T}
+      // C F_p,n^{-1}: with eps = ln U_e the principal elastic logarithmic
+      // strains, eps = eps_trial - sqrt(3/2) Delta eps_p n(eps), det F_e
+      // stays that of the trial state, and four scalar unknowns remain
+      // (Simo 1992, CMAME 99, exponential return in principal stretches).
+      const Tensor2 F_e_trial = F * invert(old.F_p);
+      if (!(determinant(F_e_trial) > 0.0))
+        throw std::domain_error("det F_e <= 0");
+      const auto principal =
+        dealii::eigenvectors(dealii::symmetrize(transpose(F_e_trial) *
+                                                F_e_trial),
+                             dealii::SymmetricTensorEigenvectorMethod::jacobi);
+      std::array<double, 3> eps_trial;
+      for (unsigned int a = 0; a < 3; ++a)
+        eps_trial[a] = 0.5 * std::log(principal[a].first);
+      const PrincipalReturn principal_return =
+        principal_return_map(eps_trial, old.eps_p);
+      const double delta_eps = principal_return.delta_eps;
       // A trial state just above the yield limit can converge to a
       // vanishing (round-off) plastic step: that step is elastic.
       if (!(delta_eps > 0.0))
         return elastic_step();
+      Tensor2 plastic_stretch;
+      for (unsigned int a = 0; a < 3; ++a)
+        plastic_stretch +=
+          std::exp(sqrt_3_2 * delta_eps * principal_return.direction[a]) *
+          outer_product(principal[a].second, principal[a].second);
+      const Tensor2 F_p = plastic_stretch * old.F_p;
 
       updated.F_p   = F_p;
       updated.eps_p = old.eps_p + delta_eps;
@@ -572,13 +640,21 @@ namespace surfin
           return true;
         }
 
-      // (4.65): dF_p/dF from the converged local problem, dR/dx dx = -dR/dF
-      // dF, both derivatives at the converged unknowns.
-      dealii::FullMatrix<double> jacobian = local_jacobian(*problem);
+      // (4.65): dF_p/dF from the local problem in F_p and Delta eps_p at the
+      // converged state, dR/dx dx = -dR/dF dF (implicit function theorem).
+      const LocalProblem         problem(*this, F, old, F_p, delta_eps);
+      dealii::FullMatrix<double> jacobian(n_local, n_local);
+      for (unsigned int j = 0; j < n_local; ++j)
+        {
+          const auto dR = j < 9 ? problem.derivative(Tensor2(), unit(j), 0.0)
+                                : problem.derivative(Tensor2(), Tensor2(), 1.0);
+          for (unsigned int i = 0; i < n_local; ++i)
+            jacobian(i, j) = dR[i];
+        }
       dealii::FullMatrix<double> dx_dF(n_local, 9);
       for (unsigned int kL = 0; kL < 9; ++kL)
         {
-          const auto dR = problem->derivative(unit(kL), Tensor2(), 0.0);
+          const auto dR = problem.derivative(unit(kL), Tensor2(), 0.0);
           for (unsigned int i = 0; i < n_local; ++i)
             dx_dF(i, kL) = -dR[i];
         }

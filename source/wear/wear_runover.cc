@@ -455,7 +455,9 @@ namespace surfin
                   ++newton_iterations;
                   // Backtracking line search on the residual norm: contact
                   // status, stick/slip and plastic loading switch inside a
-                  // Newton step, and a full step can then overshoot.
+                  // Newton step, and a full step can then overshoot. The
+                  // full step assembles the tangent as well (it is usually
+                  // taken); shorter trial steps assemble the residual only.
                   const dealii::Vector<double> start = trial.solution;
                   double                       step  = 1.0;
                   for (unsigned int halving = 0;; ++halving)
@@ -466,7 +468,7 @@ namespace surfin
                         std::numeric_limits<double>::infinity();
                       try
                         {
-                          assemble(force, rhs, true);
+                          assemble(force, rhs, halving == 0);
                           trial_norm = rhs.l2_norm();
                         }
                       catch (const std::exception &)
@@ -477,6 +479,8 @@ namespace surfin
                       if (trial_norm < (1.0 - 1e-4 * step) * norm ||
                           halving == max_halvings)
                         {
+                          if (halving > 0 && std::isfinite(trial_norm))
+                            assemble(force, rhs, true);
                           norm = trial_norm;
                           break;
                         }
@@ -577,6 +581,17 @@ namespace surfin
                             std::abs(accepted.solution[slave] -
                                      accepted.solution[master]));
       return mismatch;
+    }
+
+
+    template <int dim>
+    std::vector<double>
+    WearRunover<dim>::contact_pressures() const
+    {
+      std::vector<double> pressures;
+      for (const auto &point : accepted.contact)
+        pressures.push_back(point.multiplier);
+      return pressures;
     }
 
 

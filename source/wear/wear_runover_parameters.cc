@@ -93,10 +93,13 @@ namespace surfin
                         "Drag distance over lambda (the sheet crosses the "
                         "middle period of the 3 lambda tool completely).");
       prm.declare_entry("drag increment",
-                        "0.5",
+                        "0.25",
                         dealii::Patterns::Double(),
                         "Drag per increment over l_e (halved where Newton "
-                        "fails).");
+                        "fails). On the 0 deg sinusoid at l_e = 10 um, 0.25 "
+                        "takes fewer Newton iterations in all than 0.5, "
+                        "which fails and is cut back in every third "
+                        "increment.");
       prm.declare_entry("average from",
                         "1",
                         dealii::Patterns::Double(),

@@ -1,6 +1,8 @@
 // Helpers for tests that run the PFEM solid through the library.
 #pragma once
 
+#include "../file_tools.h"
+
 #include <deal.II/base/parameter_handler.h>
 
 #include <surfin/base/application.h>
@@ -213,21 +215,4 @@ namespace test_tools
     return code;
   }
 
-  inline std::string
-  file_content(const std::string &file)
-  {
-    std::ifstream     in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
-  /// Whether both files exist, are not empty and hold the same bytes (the
-  /// results of a resumed run against those of an uninterrupted one).
-  inline bool
-  same_file_content(const std::string &a, const std::string &b)
-  {
-    const std::string content = file_content(a);
-    return !content.empty() && content == file_content(b);
-  }
 } // namespace test_tools

@@ -9,9 +9,7 @@
 //    tool's grid holds exactly what the contact points deposited,
 //  - the upscaling never exceeds delta_max l_e, and paired periodic unknowns
 //    agree.
-#include <deal.II/base/parameter_handler.h>
-
-#include <surfin/wear/wear_runover.h>
+#include "wear_test_tools.h"
 
 #include <cmath>
 #include <fstream>
@@ -24,41 +22,11 @@ wear::PassoverResult
 run(const std::string &law, double &max_depth_ratio_used, double &mismatch)
 {
   dealii::ParameterHandler prm;
-  wear::WearRunover<2>::declare_parameters(prm);
-  prm.parse_input_from_string(R"(
-subsection tool
-  set shape = flat
-  set wavelength = 0.2
-end
-subsection sheet
-  set element size = 0.02
-  subsection material
-    set model          = J2 plasticity
-    set bulk modulus   = 175000
-    set shear modulus  = 80769.2307692308
-    set elastic energy = (3.24)
-    subsection hardening
-      set initial yield stress = 400
-    end
-  end
-end
-subsection contact
-  set coefficient = 0.15
-end
-subsection load
-  set contact pressure = 250
-end
-subsection wear
-  set target cycles = 1000000
-  set max passovers = 1
-end
-)");
-  prm.enter_subsection("output");
-  prm.set("directory", "output_" + law);
-  prm.leave_subsection();
-  prm.enter_subsection("wear");
-  prm.set("law", law);
-  prm.leave_subsection();
+  wear_test::parameters(prm,
+                        "flat",
+                        0.02,
+                        "output_" + law,
+                        "subsection wear\n set law = " + law + "\nend\n");
   wear::WearRunover<2> runover(prm);
   const auto           results = runover.run();
   const auto          &r       = results.front();

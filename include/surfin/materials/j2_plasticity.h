@@ -112,9 +112,14 @@ namespace surfin
      * 3/2 H_lin (k = sqrt(3/2) eps_p).
      *
      * The return map solves the ten equations {R_F = F_p - exp(...) . F_p,n
-     * = 0, Phi = 0} for {F_p, Delta eps_p} by Newton's method with the
-     * analytical Jacobian. The consistent tangent is (4.65), dP/dF + dP/dF_p
-     * : dF_p/dF, with dF_p/dF from the converged local Jacobian (implicit
+     * = 0, Phi = 0} for {F_p, Delta eps_p}. Because psi_e is isotropic, N is
+     * coaxial with the trial C_e, and the ten equations reduce to four in
+     * the principal elastic logarithmic strains and Delta eps_p, solved by
+     * Newton's method from the Hencky estimate (principal_return_map()). This
+     * converges for any trial strain, where Newton's method in all ten
+     * unknowns failed for one-step strains of a few per cent. The consistent
+     * tangent is (4.65), dP/dF + dP/dF_p : dF_p/dF, with dF_p/dF from the
+     * Jacobian of the ten equations at the converged state (implicit
      * function theorem). All derivatives are analytical: each step of the
      * residual (F_e = F F_p^{-1}, C_e, the Mandel stress, its deviator and
      * direction, the tensor exponential by its series) is differentiated in
@@ -185,6 +190,20 @@ namespace surfin
       HardeningLaw  hardening_law;
 
       class LocalProblem;
+
+      /// The converged return map in principal axes: Delta eps_p and the
+      /// principal components n_a of the flow direction dev M / |dev M|.
+      struct PrincipalReturn
+      {
+        double                delta_eps = 0.0;
+        std::array<double, 3> direction{};
+      };
+
+      /// The return map for the principal elastic logarithmic strains
+      /// @p eps_trial of the trial state. Throws ReturnMappingFailure.
+      PrincipalReturn
+      principal_return_map(const std::array<double, 3> &eps_trial,
+                           const double                 eps_p_old) const;
 
       /// dM along dC_e (the derivative of mandel_stress()).
       dealii::Tensor<2, 3>

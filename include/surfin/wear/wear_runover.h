@@ -171,6 +171,11 @@ namespace surfin
       double
       periodicity_mismatch() const;
 
+      /// The contact pressure at each contact point after the last
+      /// accepted increment (zero where the contact is open).
+      std::vector<double>
+      contact_pressures() const;
+
     private:
       WearRunoverParameters     parameters;
       dealii::ParameterHandler &prm;
