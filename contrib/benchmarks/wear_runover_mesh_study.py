@@ -43,7 +43,9 @@ def run(binary, folder, element_size, drag_increment):
         with open(history) as f:
             rows = list(csv.DictReader(f))
     return {"summary": summary, "passover": rows[0] if rows else None,
-            "error": completed.stderr.strip() if completed.returncode else ""}
+            # The message up to where it names the (temporary) output folder.
+            "error": completed.stderr.strip().removeprefix("wear_runover: error: ").split("; the ")[0]
+            if completed.returncode else ""}
 
 
 def main():

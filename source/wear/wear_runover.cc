@@ -415,6 +415,33 @@ namespace surfin
 
 
     template <int dim>
+    double
+    WearRunover<dim>::contact_step_limit(const dealii::Vector<double> &update,
+                                         const double penetration) const
+    {
+      double       limit = 1.0;
+      unsigned int point = 0;
+      for (const auto &face : contact_faces)
+        for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
+          {
+            const ContactPointResponse<dim> &response = responses[point];
+            if (response.active)
+              continue;
+            double gap_change = 0.0;
+            for (unsigned int i = 0; i < face.dofs.size(); ++i)
+              gap_change +=
+                face.shape[q][i] * update[face.dofs[i]] *
+                response.normal[fe.system_to_component_index(i).first];
+            if (response.gap + gap_change < -penetration)
+              limit = std::min(limit,
+                               std::max(0.0, response.gap + penetration) /
+                                 -gap_change);
+          }
+      return limit;
+    }
+
+
+    template <int dim>
     bool
     WearRunover<dim>::solve(const double  force,
                             const bool    fix_master,
@@ -456,10 +483,14 @@ namespace surfin
                   // Backtracking line search on the residual norm: contact
                   // status, stick/slip and plastic loading switch inside a
                   // Newton step, and a full step can then overshoot. The
-                  // full step assembles the tangent as well (it is usually
-                  // taken); shorter trial steps assemble the residual only.
+                  // first trial step ends where the first open contact
+                  // point touches the tool: the tangent knows nothing of
+                  // points that are still open, so a longer step drives them
+                  // deep into the tool. The first trial assembles the
+                  // tangent as well (it is usually taken); shorter ones
+                  // assemble the residual only.
                   const dealii::Vector<double> start = trial.solution;
-                  double                       step  = 1.0;
+                  double step = contact_step_limit(update, max_penetration);
                   for (unsigned int halving = 0;; ++halving)
                     {
                       trial.solution = start;
@@ -1170,21 +1201,26 @@ namespace surfin
           const double per_passover = (wall.wall_time() - start);
           const double left =
             std::ceil((parameters.target_cycles - cycles) / M) * per_passover;
-          std::cout << "passover " << passover << ": cycles " << std::setw(8)
-                    << cycles << " (M = " << M << "), mu_x = " << std::fixed
-                    << std::setprecision(4) << result.mu_x;
+          std::cout << "passover " << passover << ": cycles " << std::fixed
+                    << std::setprecision(0) << std::setw(8) << cycles
+                    << " (M = " << M << "), mu_x = " << std::setprecision(4)
+                    << result.mu_x;
           if (dim == 3)
             std::cout << ", mu_z = " << result.mu_z;
           std::cout << std::defaultfloat << std::setprecision(4)
                     << ", max wear depth = " << result.max_wear_depth << " mm, "
                     << result.increments << " increments, "
                     << result.newton_iterations << " Newton, "
-                    << result.cutbacks << " cut-backs, ETA "
-                    << std::setprecision(3) << left << " s" << std::endl;
+                    << result.cutbacks << " cut-backs";
+          if (parameters.print_timing)
+            std::cout << ", ETA " << std::setprecision(3) << left << " s";
+          std::cout << std::endl;
         }
       if (cycles < parameters.target_cycles - 0.5)
         stop_reason = "max passovers reached";
       summarise(cycles >= parameters.target_cycles - 0.5, stop_reason);
+      if (parameters.print_timing)
+        computing_timer.print_summary();
       return results;
     }
 

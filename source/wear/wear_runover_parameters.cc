@@ -175,6 +175,12 @@ namespace surfin
                         "Write the sheet (displacement, von Mises, plastic "
                         "strain) every this many drag increments of each "
                         "passover, and at its end; 0: never.");
+      prm.declare_entry("print timing",
+                        "true",
+                        dealii::Patterns::Bool(),
+                        "Print the ETA in the progress lines and the timing "
+                        "summary at the end (off in tests, where output must "
+                        "be deterministic).");
       prm.leave_subsection();
 
       prm.enter_subsection("restart");
@@ -296,6 +302,7 @@ namespace surfin
       in_subsection(prm, "output", [&]() {
         output_directory = prm.get("directory");
         sheet_vtu_every  = prm.get_integer("sheet vtu every");
+        print_timing     = prm.get_bool("print timing");
       });
       in_subsection(prm, "restart", [&]() {
         resume               = prm.get_bool("resume");

@@ -76,6 +76,7 @@ namespace surfin
       // output
       std::string  output_directory     = "output/wear_runover";
       unsigned int sheet_vtu_every      = 0;
+      bool         print_timing         = true;
       bool         resume               = false;
       unsigned int stop_after_passovers = 0;
 
@@ -262,6 +263,13 @@ namespace surfin
       assemble(const double            force,
                dealii::Vector<double> &rhs,
                const bool              with_matrix);
+      /// The longest step s <= 1 along the Newton update @p update at which
+      /// no open contact point of the last assembly is predicted (to first
+      /// order in its normal) to penetrate the tool deeper than @p
+      /// penetration.
+      double
+      contact_step_limit(const dealii::Vector<double> &update,
+                         const double                  penetration) const;
       /// Newton (inside Uzawa) for the trial state; false if it fails.
       bool
       solve(const double  force,
