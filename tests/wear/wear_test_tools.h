@@ -23,17 +23,18 @@ namespace wear_test
            "\n set average to = " + std::to_string(periods) + "\nend\n";
   }
 
-  /// Parameters of the 2d runover on @p shape ("flat" or "sinusoid") with
+  /// Parameters of the runover on @p shape ("flat" or "sinusoid") with
   /// element size @p element_size (mm), writing into @p directory; @p extra
   /// is parsed last.
-  inline void
+  template <int dim = 2>
+  void
   parameters(dealii::ParameterHandler &prm,
              const std::string        &shape,
              const double              element_size,
              const std::string        &directory,
              const std::string        &extra = "")
   {
-    surfin::wear::WearRunover<2>::declare_parameters(prm);
+    surfin::wear::WearRunover<dim>::declare_parameters(prm);
     prm.parse_input_from_string(R"(
 subsection tool
   set wavelength = 0.2
@@ -61,6 +62,7 @@ subsection wear
   set max passovers = 1
 end
 )");
+    prm.set("dimension", std::to_string(dim));
     prm.enter_subsection("tool");
     prm.set("shape", shape);
     prm.leave_subsection();
