@@ -156,6 +156,10 @@ namespace surfin
     {
       constraints.clear();
       constraints.merge(periodicity);
+      // u_z = 0 on the top (empty unless fixed in z, 3d).
+      for (const auto dof : top_z_dofs)
+        if (!constraints.is_constrained(dof))
+          constraints.add_line(dof);
       for (const auto dof : top_y_dofs)
         if (dof != master_dof && !constraints.is_constrained(dof))
           {
@@ -192,6 +196,16 @@ namespace surfin
                                                 {3});
       top_x_dofs.assign(top_x.begin(), top_x.end());
       top_y_dofs.assign(top_y.begin(), top_y.end());
+      top_z_dofs.clear();
+      if (dim == 3 && parameters.top_fixed_in_z)
+        {
+          const dealii::IndexSet top_z =
+            dealii::DoFTools::extract_boundary_dofs(
+              dof_handler,
+              fe.component_mask(dealii::FEValuesExtractors::Scalar(dim - 1)),
+              {3});
+          top_z_dofs.assign(top_z.begin(), top_z.end());
+        }
       is_x_dof.assign(dof_handler.n_dofs(), false);
       for (const auto dof :
            dealii::DoFTools::extract_dofs(dof_handler, fe.component_mask(x)))

@@ -87,6 +87,16 @@ namespace surfin
                         dealii::Patterns::Double(),
                         "|u_d dot| in mm/s (time = drag distance / velocity; "
                         "the model is rate independent).");
+      prm.declare_entry("top in z",
+                        "free",
+                        dealii::Patterns::Selection("free|fixed"),
+                        "3d: the lateral displacement u_z of the top. free: "
+                        "the sheet may slide laterally; equilibrium then makes "
+                        "the net lateral contact force vanish, so that mu_z = "
+                        "0 and alpha_res = 0 for any structure. fixed: u_z = "
+                        "0 on the top, whose lateral reaction gives mu_z (the "
+                        "contact surface still slides laterally as the sheet "
+                        "shears).");
       prm.declare_entry("drag periods",
                         "2",
                         dealii::Patterns::Double(),
@@ -255,6 +265,7 @@ namespace surfin
         load_increments = prm.get_integer("load increments");
         drag_velocity   = get_positive_double(prm, "drag velocity");
         drag_periods    = get_positive_double(prm, "drag periods");
+        top_fixed_in_z  = prm.get("top in z") == "fixed";
         drag_increment  = get_positive_double(prm, "drag increment");
         average_from    = prm.get_double("average from");
         average_to      = prm.get_double("average to");

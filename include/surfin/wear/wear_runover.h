@@ -55,6 +55,7 @@ namespace surfin
       double       closing_displacement = 2e-4;
       unsigned int load_increments      = 4;
       double       drag_velocity        = 0.01;
+      bool         top_fixed_in_z       = false;
       double       drag_periods         = 2.0;
       double       drag_increment       = 0.5;
       double       average_from         = 1.0;
@@ -200,8 +201,9 @@ namespace surfin
       dealii::AffineConstraints<double>            closing_constraints;
       const dealii::AffineConstraints<double>     *newton_constraints = nullptr;
       dealii::types::global_dof_index              master_dof         = 0;
-      std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs;
-      std::vector<bool>                            is_x_dof;
+      std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs,
+        top_z_dofs;
+      std::vector<bool> is_x_dof;
       std::vector<std::pair<dealii::types::global_dof_index,
                             dealii::types::global_dof_index>>
         periodic_pairs;
