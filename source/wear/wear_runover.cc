@@ -306,14 +306,26 @@ namespace surfin
 
 
     template <int dim>
+    void
+    WearRunover<dim>::add_value_at_contact_point(
+      const ContactFace            &face,
+      const unsigned int            q,
+      const dealii::Vector<double> &u,
+      dealii::Tensor<1, dim>       &value) const
+    {
+      for (unsigned int i = 0; i < face.dofs.size(); ++i)
+        value[fe.system_to_component_index(i).first] +=
+          face.shape[q][i] * u[face.dofs[i]];
+    }
+
+
+    template <int dim>
     dealii::Point<dim>
     WearRunover<dim>::contact_point_position(const ContactFace &face,
                                              const unsigned int q) const
     {
       dealii::Point<dim> x = face.reference_points[q];
-      for (unsigned int i = 0; i < face.dofs.size(); ++i)
-        x[fe.system_to_component_index(i).first] +=
-          face.shape[q][i] * trial.solution[face.dofs[i]];
+      add_value_at_contact_point(face, q, trial.solution, x);
       return x;
     }
 
@@ -441,11 +453,9 @@ namespace surfin
             const ContactPointResponse<dim> &response = responses[point];
             if (response.active)
               continue;
-            double gap_change = 0.0;
-            for (unsigned int i = 0; i < face.dofs.size(); ++i)
-              gap_change +=
-                face.shape[q][i] * update[face.dofs[i]] *
-                response.normal[fe.system_to_component_index(i).first];
+            dealii::Tensor<1, dim> displacement;
+            add_value_at_contact_point(face, q, update, displacement);
+            const double gap_change = response.normal * displacement;
             if (response.gap + gap_change < -penetration)
               limit = std::min(limit,
                                std::max(0.0, response.gap + penetration) /

@@ -252,6 +252,13 @@ namespace surfin
                        dealii::AffineConstraints<double>       &constraints,
                        const bool                               for_updates,
                        const bool fix_master) const;
+      /// Adds the displacement field @p u (the solution or a Newton update)
+      /// at contact point @p q of @p face to @p value.
+      void
+      add_value_at_contact_point(const ContactFace            &face,
+                                 const unsigned int            q,
+                                 const dealii::Vector<double> &u,
+                                 dealii::Tensor<1, dim>       &value) const;
       /// Position x = X + u of contact point @p q of @p face in the trial
       /// solution.
       dealii::Point<dim>
