@@ -15,13 +15,10 @@ namespace surfin
 
     namespace
     {
+      using Tensor1 = Tensor<1, 3>;
       using Tensor2 = Tensor<2, 3>;
 
       const double sqrt_3_2 = std::sqrt(1.5);
-
-      /// Unknowns of the return map: the nine components of F_p (row-major)
-      /// and Delta eps_p.
-      constexpr unsigned int n_local = 10;
 
       Tensor2
       identity()
@@ -44,62 +41,6 @@ namespace surfin
         return E;
       }
 
-      /**
-       * exp(A) by scaling and squaring, with what its derivative needs: the
-       * Taylor series of B = A / 2^m with ||B|| <= 1/2, summed until a term
-       * is below 1e-17 ||B|| (so that the derivative, whose terms are one
-       * order lower, is converged as well; the linear term is always
-       * included), then squared m times. Plastic increments of a step are
-       * small, so that usually m = 0 and a few terms suffice.
-       */
-      class Exponential
-      {
-      public:
-        explicit Exponential(const Tensor2 &A)
-        {
-          const double norm = A.norm();
-          while (norm / std::ldexp(1.0, m) > 0.5)
-            ++m;
-          B                        = A / std::ldexp(1.0, m);
-          const double scaled_norm = B.norm();
-          terms.push_back(identity());
-          terms.push_back(B);
-          Tensor2 sum = identity() + B;
-          for (unsigned int k = 2; k <= 30; ++k)
-            {
-              terms.push_back(terms.back() * B / double(k));
-              sum += terms.back();
-              if (terms.back().norm() <= 1e-17 * scaled_norm)
-                break;
-            }
-          squares.push_back(sum);
-          for (unsigned int s = 0; s < m; ++s)
-            squares.push_back(squares.back() * squares.back());
-        }
-
-        /// The Frechet derivative of exp at A along dA: the derivative of
-        /// each term, T_k = T_{k-1} B / k, and of each squaring.
-        Tensor2
-        derivative(const Tensor2 &dA) const
-        {
-          const Tensor2 dB = dA / std::ldexp(1.0, m);
-          Tensor2       d_term, d_sum;
-          for (unsigned int k = 1; k < terms.size(); ++k)
-            {
-              d_term = (d_term * B + terms[k - 1] * dB) / double(k);
-              d_sum += d_term;
-            }
-          for (unsigned int s = 0; s < m; ++s)
-            d_sum = d_sum * squares[s] + squares[s] * d_sum;
-          return d_sum;
-        }
-
-      private:
-        unsigned int         m = 0;
-        Tensor2              B;
-        std::vector<Tensor2> terms;
-        std::vector<Tensor2> squares;
-      };
 
       /**
        * Solve A X = B in place (B becomes X) by Gaussian elimination with
@@ -327,76 +268,6 @@ namespace surfin
     }
 
 
-    /**
-     * The return map written in all ten unknowns (F_p, Delta eps_p), R =
-     * {F_p - exp(sqrt(3/2) Delta eps_p N) . F_p,n, (sqrt(3/2) ||dev M|| -
-     * sigma_y) / mu}, at one point: the intermediate quantities and the
-     * analytical directional derivative of R, obtained by differentiating
-     * each step (F_e = F F_p^{-1}, C_e, the Mandel stress, its deviator and
-     * direction N, the exponential). The consistent tangent needs dF_p/dF,
-     * which follows from these derivatives at the converged state.
-     */
-    class J2Plasticity::LocalProblem
-    {
-    public:
-      LocalProblem(const J2Plasticity &law,
-                   const Tensor2      &F,
-                   const PlasticState &old,
-                   const Tensor2      &F_p,
-                   const double        delta_eps)
-          : law(law)
-          , old(old)
-          , F(F)
-          , F_p(F_p)
-          , delta_eps(delta_eps)
-          , G(invert(F_p))
-          , F_e(F * G)
-          , C_e(transpose(F_e) * F_e)
-          , D(deviator(law.mandel_stress(C_e)))
-          , norm(D.norm())
-          , N(D / norm)
-          , exponential(sqrt_3_2 * delta_eps * N)
-      {
-        if (!(determinant(F_e) > 0.0))
-          throw std::domain_error("det F_e <= 0");
-      }
-
-      /// dR along (dF, dF_p, d Delta eps_p).
-      std::array<double, n_local>
-      derivative(const Tensor2 &dF,
-                 const Tensor2 &dF_p,
-                 const double   d_delta_eps) const
-      {
-        const Tensor2 dG    = -G * dF_p * G;
-        const Tensor2 dF_e  = dF * G + F * dG;
-        const Tensor2 dC_e  = transpose(dF_e) * F_e + transpose(F_e) * dF_e;
-        const Tensor2 dD    = deviator(law.mandel_stress_derivative(C_e, dC_e));
-        const double  dnorm = scalar_product(D, dD) / norm;
-        const Tensor2 dN    = (dD - dnorm * N) / norm;
-        const Tensor2 dA    = sqrt_3_2 * (d_delta_eps * N + delta_eps * dN);
-        const Tensor2 dR_F  = dF_p - exponential.derivative(dA) * old.F_p;
-        std::array<double, n_local> dR;
-        for (unsigned int i = 0; i < 9; ++i)
-          dR[i] = dR_F[i / 3][i % 3];
-        dR[9] = (sqrt_3_2 * dnorm -
-                 law.hardening_law.hardening_slope(old.eps_p + delta_eps) *
-                   d_delta_eps) /
-                law.mu;
-        return dR;
-      }
-
-    private:
-      const J2Plasticity &law;
-      const PlasticState &old;
-      const Tensor2       F, F_p;
-      const double        delta_eps;
-      const Tensor2       G, F_e, C_e, D;
-      const double        norm;
-      const Tensor2       N;
-      const Exponential   exponential;
-    };
-
-
     Tensor2
     J2Plasticity::piola_stress(const Tensor2      &F,
                                const PlasticState &state) const
@@ -411,14 +282,13 @@ namespace surfin
 
 
     void
-    J2Plasticity::stress_and_tangent(const Tensor2                &F,
-                                     const Tensor2                &F_p,
-                                     const std::array<Tensor2, 9> &dF_p_dF,
-                                     Tensor2                      &P,
-                                     Tensor<4, 3>                 &A) const
+    J2Plasticity::elastic_stress_and_tangent(const Tensor2 &F,
+                                             const Tensor2 &F_p,
+                                             Tensor2       &P,
+                                             Tensor<4, 3>  &A) const
     {
-      // P = F_e^{-T} M F_p^{-T} (4.63) and its derivative along dF, with F_p
-      // varying as dF_p = dF_p/dF : dF (zero in an elastic step).
+      // P = F_e^{-T} M F_p^{-T} (4.63) and its derivative along dF at fixed
+      // F_p.
       const Tensor2 G         = invert(F_p);
       const Tensor2 F_e       = F * G;
       const Tensor2 F_e_inv_T = transpose(invert(F_e));
@@ -427,15 +297,12 @@ namespace surfin
       P                       = F_e_inv_T * M * transpose(G);
       for (unsigned int kL = 0; kL < 9; ++kL)
         {
-          const Tensor2 dF   = unit(kL);
-          const Tensor2 dG   = -G * dF_p_dF[kL] * G;
-          const Tensor2 dF_e = dF * G + F * dG;
+          const Tensor2 dF_e = unit(kL) * G;
           const Tensor2 dC_e = transpose(dF_e) * F_e + transpose(F_e) * dF_e;
           const Tensor2 dM   = mandel_stress_derivative(C_e, dC_e);
           const Tensor2 dF_e_inv_T = -F_e_inv_T * transpose(dF_e) * F_e_inv_T;
-          const Tensor2 dP         = dF_e_inv_T * M * transpose(G) +
-                             F_e_inv_T * dM * transpose(G) +
-                             F_e_inv_T * M * transpose(dG);
+          const Tensor2 dP =
+            dF_e_inv_T * M * transpose(G) + F_e_inv_T * dM * transpose(G);
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int J = 0; J < 3; ++J)
               A[i][J][kL / 3][kL % 3] = dP[i][J];
@@ -536,15 +403,27 @@ namespace surfin
         1e-14 * std::max(1.0, std::abs(mean_trial) + dev_trial_norm);
       dealii::FullMatrix<double> jacobian(4, 4), correction(4, 1);
       auto [R, norm] = evaluate(x, &jacobian);
+      // The solution and, from the Jacobian at it, d eps / d eps_trial
+      // (dR/d eps_trial = -I in the first three rows).
+      const auto converged = [&]() {
+        result.delta_eps = x[3];
+        for (unsigned int a = 0; a < 3; ++a)
+          result.strain[a] = x[a];
+        dealii::FullMatrix<double> d_x(4, 3);
+        for (unsigned int b = 0; b < 3; ++b)
+          d_x(b, b) = 1.0;
+        solve_in_place(jacobian, d_x);
+        for (unsigned int a = 0; a < 3; ++a)
+          for (unsigned int b = 0; b < 3; ++b)
+            result.strain_derivative[a][b] = d_x(a, b);
+        return result;
+      };
       for (unsigned int iteration = 0; iteration < 30; ++iteration)
         {
           if (!std::isfinite(norm))
             break;
           if (norm <= tolerance)
-            {
-              result.delta_eps = x[3];
-              return result;
-            }
+            return converged();
           for (unsigned int i = 0; i < 4; ++i)
             correction(i, 0) = -R[i];
           solve_in_place(jacobian, correction);
@@ -566,10 +445,7 @@ namespace surfin
           // The residual stagnates at its round-off floor.
           if (iteration > 2 && norm < 1e4 * tolerance &&
               norm > 0.5 * previous_norm)
-            {
-              result.delta_eps = x[3];
-              return result;
-            }
+            return converged();
         }
       throw ReturnMappingFailure(
         "the return map of the J2 plasticity did not converge");
@@ -588,7 +464,7 @@ namespace surfin
       const auto elastic_step = [&]() {
         updated = old;
         if (A)
-          stress_and_tangent(F, old.F_p, {}, P, *A);
+          elastic_stress_and_tangent(F, old.F_p, P, *A);
         else
           P = piola_stress(F, old);
         return false;
@@ -640,30 +516,89 @@ namespace surfin
           return true;
         }
 
-      // (4.65): dF_p/dF from the local problem in F_p and Delta eps_p at the
-      // converged state, dR/dx dx = -dR/dF dF (implicit function theorem).
-      const LocalProblem         problem(*this, F, old, F_p, delta_eps);
-      dealii::FullMatrix<double> jacobian(n_local, n_local);
-      for (unsigned int j = 0; j < n_local; ++j)
+      // (4.65) in spectral form (Simo 1992; de Souza Neto, Peric & Owen
+      // 2008, appendix A): the Kirchhoff stress tau = P F^T = sum_a tau_a
+      // n_a (x) n_a is an isotropic function of b_trial = F C_p,n^{-1} F^T,
+      // whose eigenvalues lambda_a are those of C_e,trial and whose
+      // eigenvectors are n_a = F_e,trial N_a / sqrt(lambda_a). With D_ab =
+      // d tau_a / d eps_trial,b = (d tau / d eps)(d eps / d eps_trial),
+      //   d tau = sum_ab D_ab (n_b.db.n_b) / (2 lambda_b) n_a (x) n_a
+      //         + sum_{a != b} theta_ab (n_a.db.n_b) n_a (x) n_b,
+      // theta_ab = (tau_a - tau_b) / (lambda_a - lambda_b), and its limit
+      // (D_aa - D_ab) / (2 lambda_a) for (nearly) equal eigenvalues.
+      std::array<double, 3>  lambda_trial, tau;
+      std::array<Tensor1, 3> n;
+      Tensor2                C_e;
+      for (unsigned int a = 0; a < 3; ++a)
         {
-          const auto dR = j < 9 ? problem.derivative(Tensor2(), unit(j), 0.0)
-                                : problem.derivative(Tensor2(), Tensor2(), 1.0);
-          for (unsigned int i = 0; i < n_local; ++i)
-            jacobian(i, j) = dR[i];
+          lambda_trial[a] = principal[a].first;
+          n[a] = F_e_trial * principal[a].second / std::sqrt(lambda_trial[a]);
+          C_e[a][a] = std::exp(2.0 * principal_return.strain[a]);
         }
-      dealii::FullMatrix<double> dx_dF(n_local, 9);
+      // tau_a are the principal Mandel stresses at eps; H_ab = d tau_a /
+      // d eps_b.
+      const Tensor2 M = mandel_stress(C_e);
+      Tensor2       H, D;
+      for (unsigned int b = 0; b < 3; ++b)
+        {
+          Tensor2 dC_e;
+          dC_e[b][b]       = 2.0 * C_e[b][b];
+          const Tensor2 dM = mandel_stress_derivative(C_e, dC_e);
+          for (unsigned int a = 0; a < 3; ++a)
+            H[a][b] = dM[a][a];
+        }
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          tau[a] = M[a][a];
+          for (unsigned int b = 0; b < 3; ++b)
+            for (unsigned int c = 0; c < 3; ++c)
+              D[a][b] += H[a][c] * principal_return.strain_derivative[c][b];
+        }
+      Tensor2 theta;
+      for (unsigned int a = 0; a < 3; ++a)
+        for (unsigned int b = 0; b < 3; ++b)
+          if (a != b)
+            {
+              const double gap = lambda_trial[a] - lambda_trial[b];
+              theta[a][b] = std::abs(gap) > 1e-7 * std::max(lambda_trial[a],
+                                                            lambda_trial[b])
+                              ? (tau[a] - tau[b]) / gap
+                              : (D[a][a] - D[a][b]) / (2.0 * lambda_trial[a]);
+            }
+
+      Tensor2 tau_tensor;
+      for (unsigned int a = 0; a < 3; ++a)
+        tau_tensor += tau[a] * outer_product(n[a], n[a]);
+      const Tensor2 F_inv_T = transpose(invert(F));
+      P                     = tau_tensor * F_inv_T;
+      const Tensor2 G_n     = invert(old.F_p);
+      const Tensor2 C_p_inv = G_n * transpose(G_n);
       for (unsigned int kL = 0; kL < 9; ++kL)
         {
-          const auto dR = problem.derivative(unit(kL), Tensor2(), 0.0);
-          for (unsigned int i = 0; i < n_local; ++i)
-            dx_dF(i, kL) = -dR[i];
+          const Tensor2 dF        = unit(kL);
+          const Tensor2 dF_C_p_FT = dF * C_p_inv * transpose(F);
+          const Tensor2 db        = dF_C_p_FT + transpose(dF_C_p_FT);
+          Tensor2       db_n; // (n_a . db . n_b)
+          for (unsigned int a = 0; a < 3; ++a)
+            for (unsigned int b = 0; b < 3; ++b)
+              db_n[a][b] = n[a] * db * n[b];
+          Tensor2 dtau;
+          for (unsigned int a = 0; a < 3; ++a)
+            {
+              double d_tau_a = 0.0;
+              for (unsigned int b = 0; b < 3; ++b)
+                d_tau_a += D[a][b] * db_n[b][b] / (2.0 * lambda_trial[b]);
+              dtau += d_tau_a * outer_product(n[a], n[a]);
+              for (unsigned int b = 0; b < 3; ++b)
+                if (b != a)
+                  dtau += theta[a][b] * db_n[a][b] * outer_product(n[a], n[b]);
+            }
+          const Tensor2 dP =
+            dtau * F_inv_T - tau_tensor * F_inv_T * transpose(dF) * F_inv_T;
+          for (unsigned int i = 0; i < 3; ++i)
+            for (unsigned int J = 0; J < 3; ++J)
+              (*A)[i][J][kL / 3][kL % 3] = dP[i][J];
         }
-      solve_in_place(jacobian, dx_dF);
-      std::array<Tensor2, 9> dF_p_dF;
-      for (unsigned int kL = 0; kL < 9; ++kL)
-        for (unsigned int i = 0; i < 9; ++i)
-          dF_p_dF[kL][i / 3][i % 3] = dx_dF(i, kL);
-      stress_and_tangent(F, F_p, dF_p_dF, P, *A);
       return true;
     }
   } // namespace materials

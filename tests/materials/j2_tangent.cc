@@ -1,6 +1,7 @@
 // The consistent tangent (4.65) of the J2 plasticity against central finite
 // differences of the stress (each evaluation a full return map from the
-// same old state), in an elastic and a plastic state, for both elastic
+// same old state), in an elastic and a plastic state and in plastic states
+// with two equal principal stretches, for both elastic
 // energies and the three hardening laws; and the Mandel stresses (4.62) and
 // of (3.24) against 2 C_e dpsi_e/dC_e by central differences of the energy.
 #include "j2_test_laws.h"
@@ -121,5 +122,37 @@ main()
                     << ", tangent error < 1e-7: "
                     << (error_plastic < 1e-7 ? "yes" : "no") << std::endl;
         }
+      // Two equal principal stretches from the virgin state, where the
+      // spectral tangent takes the limit of (tau_a - tau_b) / (lambda_a -
+      // lambda_b): uniaxial stretch with the lateral directions fixed (the
+      // plane-strain case of an element stretched along x), and the same
+      // rotated by 30 deg, so that the equal pair is not aligned with the
+      // axes.
+      {
+        const J2Plasticity law(energy, 164.2, 79.7, laws[0]);
+        const double       angle = M_PI / 6.0;
+        Tensor<2, 3>       Q;
+        Q[0][0] = Q[1][1] = std::cos(angle);
+        Q[0][1]           = -std::sin(angle);
+        Q[1][0]           = std::sin(angle);
+        Q[2][2]           = 1.0;
+        Tensor<2, 3> F;
+        F[0][0] = 1.05;
+        F[1][1] = F[2][2] = 1.0;
+        bool         plastic_aligned, plastic_rotated;
+        const double error_aligned =
+          tangent_error(law, F, PlasticState(), plastic_aligned);
+        const double error_rotated = tangent_error(law,
+                                                   Q * F * transpose(Q),
+                                                   PlasticState(),
+                                                   plastic_rotated);
+        std::cout << "energy " << energy_name
+                  << ", two equal principal stretches: plastic: "
+                  << (plastic_aligned && plastic_rotated ? "yes" : "no")
+                  << ", tangent error < 1e-7: "
+                  << (std::max(error_aligned, error_rotated) < 1e-7 ? "yes"
+                                                                    : "no")
+                  << std::endl;
+      }
     }
 }

@@ -118,12 +118,10 @@ namespace surfin
      * Newton's method from the Hencky estimate (principal_return_map()). This
      * converges for any trial strain, where Newton's method in all ten
      * unknowns failed for one-step strains of a few per cent. The consistent
-     * tangent is (4.65), dP/dF + dP/dF_p : dF_p/dF, with dF_p/dF from the
-     * Jacobian of the ten equations at the converged state (implicit
-     * function theorem). All derivatives are analytical: each step of the
-     * residual (F_e = F F_p^{-1}, C_e, the Mandel stress, its deviator and
-     * direction, the tensor exponential by its series) is differentiated in
-     * closed form (J2Plasticity::LocalProblem).
+     * tangent (4.65) is written in the same principal axes (spectral form
+     * of Simo 1992): the Kirchhoff stress is an isotropic function of the
+     * trial b_e, d tau follows from the 3 x 3 derivative of the principal
+     * return and the derivative of the eigenprojections, all analytical.
      *
      * The class works on 3x3 tensors and knows nothing of meshes; plane
      * strain passes F with F_33 = 1 (or the F_33 of a modified F~).
@@ -189,14 +187,16 @@ namespace surfin
       double        mu;
       HardeningLaw  hardening_law;
 
-      class LocalProblem;
-
       /// The converged return map in principal axes: Delta eps_p and the
       /// principal components n_a of the flow direction dev M / |dev M|.
       struct PrincipalReturn
       {
         double                delta_eps = 0.0;
         std::array<double, 3> direction{};
+        /// The principal elastic logarithmic strains eps_a.
+        std::array<double, 3> strain{};
+        /// d eps_a / d eps_trial,b.
+        std::array<std::array<double, 3>, 3> strain_derivative{};
       };
 
       /// The return map for the principal elastic logarithmic strains
@@ -210,14 +210,12 @@ namespace surfin
       mandel_stress_derivative(const dealii::Tensor<2, 3> &C_e,
                                const dealii::Tensor<2, 3> &dC_e) const;
 
-      /// P(F, F_p) (4.63) and A = dP/dF with F_p varying by dF_p/dF
-      /// (dF_p_dF[3 k + L] = dF_p/dF_kL; all zero in an elastic step).
+      /// P(F, F_p) (4.63) and A = dP/dF at fixed F_p (an elastic step).
       void
-      stress_and_tangent(const dealii::Tensor<2, 3>                &F,
-                         const dealii::Tensor<2, 3>                &F_p,
-                         const std::array<dealii::Tensor<2, 3>, 9> &dF_p_dF,
-                         dealii::Tensor<2, 3>                      &P,
-                         dealii::Tensor<4, 3>                      &A) const;
+      elastic_stress_and_tangent(const dealii::Tensor<2, 3> &F,
+                                 const dealii::Tensor<2, 3> &F_p,
+                                 dealii::Tensor<2, 3>       &P,
+                                 dealii::Tensor<4, 3>       &A) const;
     };
 
 
