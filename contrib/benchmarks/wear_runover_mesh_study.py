@@ -12,16 +12,15 @@ with the increment, not an error against a reference.
 
 Usage: wear_runover_mesh_study.py [--binary build/bin/wear_runover]"""
 import argparse
-import csv
-import json
 import os
-import subprocess
 import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+
+from wear_runover_runs import run_first_passover
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/sinusoid_0deg_2d.prm")
@@ -30,22 +29,8 @@ DRAG_INCREMENTS = (0.5, 0.25, 0.125)
 
 
 def run(binary, folder, element_size, drag_increment):
-    args = [binary, SCENE, "--output", folder, "--set", "wear/max passovers=1",
-            "--set", "output/sheet vtu every=0",
-            "--set", f"sheet/element size={element_size}",
-            "--set", f"load/drag increment={drag_increment}"]
-    completed = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
-    rows = []
-    history = os.path.join(folder, "wear_history.csv")
-    if os.path.exists(history):
-        with open(history) as f:
-            rows = list(csv.DictReader(f))
-    return {"summary": summary, "passover": rows[0] if rows else None,
-            # The message up to where it names the (temporary) output folder.
-            "error": completed.stderr.strip().removeprefix("wear_runover: error: ").split("; the ")[0]
-            if completed.returncode else ""}
+    return run_first_passover(binary, SCENE, folder, [f"sheet/element size={element_size}",
+                                                      f"load/drag increment={drag_increment}"])
 
 
 def main():

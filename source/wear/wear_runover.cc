@@ -676,6 +676,8 @@ namespace surfin
       // Per drag increment: drag, F_x/F_y, F_z/F_y, reaction F_x / F_y,
       // F_x / (A k_f).
       std::vector<std::array<double, 5>> drag_rows;
+      const dealii::Timer                progress_clock;
+      double                             last_progress = 0.0;
       const double k_f      = parameters.friction.shear_yield_strength;
       auto         drag_row = [&]() {
         const double F_N = contact_force[1];
@@ -704,7 +706,27 @@ namespace surfin
         csv << ',' << top_reaction_x << ',' << newton << ',' << active << ','
             << slipping << ',' << deepest << '\n';
         if (stage == "drag")
-          drag_rows.push_back(drag_row());
+          {
+            drag_rows.push_back(drag_row());
+            // A progress line every 10 s of a long passover (3d cut-outs
+            // take minutes per passover).
+            if (parameters.print_timing &&
+                progress_clock.wall_time() >= last_progress + 10.0)
+              {
+                last_progress      = progress_clock.wall_time();
+                const double total = parameters.drag_periods * period_x;
+                const double eta =
+                  drag > 0.0 ? last_progress * (total - drag) / drag : 0.0;
+                std::cout << "  passover " << passover << ": drag "
+                          << std::setprecision(3) << drag << " of " << total
+                          << " mm, " << result.increments << " increments, "
+                          << result.newton_iterations
+                          << " Newton, mu_x now = " << std::setprecision(4)
+                          << drag_rows.back()[1] << ", ETA of the passover "
+                          << std::setprecision(3) << eta << " s" << std::endl;
+                csv.flush();
+              }
+          }
       };
 
       // An increment of one stage from the accepted state: @p prepare sets
