@@ -218,10 +218,10 @@ namespace surfin
 
     template <int dim>
     double
-    ToolSurface<dim>::interpolated_wear(const SurfacePoint &xi,
-                                        const unsigned int  order,
-                                        const unsigned int  a,
-                                        const unsigned int  b) const
+    ToolSurface<dim>::interpolated_lowering(const SurfacePoint &xi,
+                                            const unsigned int  order,
+                                            const unsigned int  a,
+                                            const unsigned int  b) const
     {
       const auto sx = hermite_stencil(xi[0] / h_x, n_x + 1, false);
       const auto sz = dim == 3 ? hermite_stencil(xi[dim - 2] / h_z, n_z, true)
@@ -238,8 +238,13 @@ namespace surfin
       double value = 0.0;
       for (const auto &ex : sx)
         for (const auto &ez : sz)
-          value += weight(ex, ox) * weight(ez, oz) *
-                   wear_depth_values[ex.node * n_z + ez.node];
+          {
+            const unsigned int node = ex.node * n_z + ez.node;
+            value += weight(ex, ox) * weight(ez, oz) *
+                     (deflection_values.empty()
+                        ? wear_depth_values[node]
+                        : wear_depth_values[node] - deflection_values[node]);
+          }
       return value / std::pow(h_x, ox) / std::pow(h_z, oz);
     }
 
@@ -248,7 +253,7 @@ namespace surfin
     double
     ToolSurface<dim>::height(const SurfacePoint &xi) const
     {
-      return initial_height(xi, 0) - interpolated_wear(xi, 0);
+      return initial_height(xi, 0) - interpolated_lowering(xi, 0);
     }
 
 
@@ -258,7 +263,7 @@ namespace surfin
     {
       dealii::Tensor<1, dim - 1> g;
       for (unsigned int a = 0; a < dim - 1; ++a)
-        g[a] = initial_height(xi, 1, a) - interpolated_wear(xi, 1, a);
+        g[a] = initial_height(xi, 1, a) - interpolated_lowering(xi, 1, a);
       return g;
     }
 
@@ -271,7 +276,7 @@ namespace surfin
       for (unsigned int a = 0; a < dim - 1; ++a)
         for (unsigned int b = 0; b < dim - 1; ++b)
           H[a][b] =
-            initial_height(xi, 2, a, b) - interpolated_wear(xi, 2, a, b);
+            initial_height(xi, 2, a, b) - interpolated_lowering(xi, 2, a, b);
       return H;
     }
 
@@ -374,6 +379,16 @@ namespace surfin
     ToolSurface<dim>::set_wear(const std::vector<double> &depth)
     {
       wear_depth_values = depth;
+    }
+
+
+    template <int dim>
+    void
+    ToolSurface<dim>::set_deflection(const std::vector<double> &delta)
+    {
+      AssertThrow(delta.empty() || delta.size() == wear_depth_values.size(),
+                  dealii::ExcMessage("one deflection per grid node"));
+      deflection_values = delta;
     }
 
 

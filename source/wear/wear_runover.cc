@@ -12,6 +12,7 @@
 #include <surfin/base/binary_io.h>
 #include <surfin/base/input_error.h>
 #include <surfin/base/interrupt.h>
+#include <surfin/wear/block_mesh.h>
 #include <surfin/wear/wear_runover.h>
 
 #include <algorithm>
@@ -37,30 +38,6 @@ namespace surfin
         int signal;
       };
 
-
-      /// The step sizes from the contact surface (first) to the top: they
-      /// grow by 20 % per element from @p first to at most @p last and are
-      /// scaled to fill @p length exactly.
-      std::vector<double>
-      graded_steps(const double length, const double first, const double last)
-      {
-        std::vector<double> steps;
-        double              sum = 0.0, size = first;
-        while (sum < length - 0.5 * size)
-          {
-            steps.push_back(size);
-            sum += size;
-            size = std::min(1.2 * size, last);
-          }
-        if (steps.empty())
-          steps.push_back(length);
-        sum = 0.0;
-        for (const double s : steps)
-          sum += s;
-        for (double &s : steps)
-          s *= length / sum;
-        return steps;
-      }
 
       /// Young's modulus from the bulk and shear moduli.
       double
@@ -108,6 +85,11 @@ namespace surfin
                                                            parameters.friction,
                                                            penalty,
                                                            penalty);
+      if (parameters.tool_model.elastic())
+        elastic_tool =
+          std::make_unique<ElasticTool<dim>>(*tool_surface,
+                                             parameters.tool_model,
+                                             parameters.element_size);
       make_grid();
       setup_system();
     }
@@ -210,20 +192,15 @@ namespace surfin
       for (const auto dof :
            dealii::DoFTools::extract_dofs(dof_handler, fe.component_mask(x)))
         is_x_dof[dof] = true;
+      is_y_dof.assign(dof_handler.n_dofs(), false);
+      for (const auto dof : dealii::DoFTools::extract_dofs(
+             dof_handler,
+             fe.component_mask(dealii::FEValuesExtractors::Scalar(1))))
+        is_y_dof[dof] = true;
 
       dealii::AffineConstraints<double> periodicity;
-      {
-        std::vector<dealii::GridTools::PeriodicFacePair<
-          typename dealii::DoFHandler<dim>::cell_iterator>>
-          faces;
-        dealii::GridTools::collect_periodic_faces(dof_handler, 0, 1, 0, faces);
-        if (dim == 3)
-          dealii::GridTools::collect_periodic_faces(
-            dof_handler, 4, 5, dim - 1, faces);
-        dealii::DoFTools::make_periodicity_constraints<dim, dim>(faces,
-                                                                 periodicity);
-        periodicity.close();
-      }
+      make_x_z_periodicity_constraints(dof_handler, periodicity);
+      periodicity.close();
       periodic_pairs.clear();
       for (const auto &line : periodicity.get_lines())
         if (line.entries.size() == 1 && line.entries[0].second == 1.0)
@@ -277,6 +254,7 @@ namespace surfin
                     face_values.quadrature_point(q));
                   face.JxW.push_back(face_values.JxW(q));
                 }
+              add_tributary_offsets(cell->face(f), face);
               n_contact_points += face_quadrature.size();
               contact_faces.push_back(face);
             }
@@ -437,6 +415,172 @@ namespace surfin
       top_reaction_x = 0.0;
       for (const auto dof : top_x_dofs)
         top_reaction_x += full_residual[dof];
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::add_tributary_offsets(
+      const typename dealii::DoFHandler<dim>::face_iterator &bottom_face,
+      ContactFace                                           &face) const
+    {
+      // The face is an axis-parallel rectangle [X_min, X_max] (x) [Z_min,
+      // Z_max] at the bottom of the sheet. Along each of its directions the
+      // 1d Gauss points, sorted, own the intervals between the cumulative
+      // sums of their weights.
+      const dealii::QGauss<1> gauss(parameters.contact_points);
+      std::vector<double>     cuts = {0.0};
+      for (unsigned int k = 0; k < gauss.size(); ++k)
+        cuts.push_back(cuts.back() + gauss.weight(k));
+      const unsigned int          samples = 8;
+      std::array<unsigned int, 2> axes    = {{0, dim - 1}};
+      for (unsigned int q = 0; q < face.reference_points.size(); ++q)
+        {
+          // The interval of the Gauss point along each face direction.
+          std::array<std::pair<double, double>, 2> interval = {
+            {{0.0, 0.0}, {0.0, 0.0}}};
+          for (unsigned int d = 0; d < dim - 1; ++d)
+            {
+              const unsigned int axis = axes[d];
+              double lo = std::numeric_limits<double>::max(), hi = -lo;
+              for (const unsigned int v : bottom_face->vertex_indices())
+                {
+                  lo = std::min(lo, bottom_face->vertex(v)[axis]);
+                  hi = std::max(hi, bottom_face->vertex(v)[axis]);
+                }
+              const double X = face.reference_points[q][axis];
+              unsigned int k = 0;
+              for (unsigned int j = 1; j < gauss.size(); ++j)
+                if (std::abs(lo + gauss.point(j)[0] * (hi - lo) - X) <
+                    std::abs(lo + gauss.point(k)[0] * (hi - lo) - X))
+                  k = j;
+              interval[d] = {lo + cuts[k] * (hi - lo) - X,
+                             lo + cuts[k + 1] * (hi - lo) - X};
+            }
+          std::vector<dealii::Tensor<1, dim>> offsets;
+          const unsigned int                  n_z = dim == 3 ? samples : 1;
+          for (unsigned int a = 0; a < samples; ++a)
+            for (unsigned int b = 0; b < n_z; ++b)
+              {
+                dealii::Tensor<1, dim> offset;
+                offset[0] = interval[0].first +
+                            (a + 0.5) / samples *
+                              (interval[0].second - interval[0].first);
+                if (dim == 3)
+                  offset[dim - 1] =
+                    interval[1].first +
+                    (b + 0.5) / n_z * (interval[1].second - interval[1].first);
+                offsets.push_back(offset);
+              }
+          face.tributary_offsets.push_back(offsets);
+        }
+    }
+
+
+    template <int dim>
+    bool
+    WearRunover<dim>::solve_with_tool(const double  force,
+                                      const bool    fix_master,
+                                      unsigned int &newton_iterations)
+    {
+      if (!elastic_tool)
+        return solve(force, fix_master, newton_iterations);
+      // The sheet against the surface deflected by delta, then the tool
+      // under the sheet's contact forces, in turn (Dirichlet-Neumann), with
+      // Aitken's relaxation of the deflection (Kuettler & Wall 2008), until
+      // delta changes by less than the coupling tolerance. The tool is
+      // linear and factorised once, so each tool solve is two triangular
+      // solves; the sheet's Newton iteration restarts from its last
+      // solution.
+      const double tolerance =
+        parameters.tool_model.coupling_tolerance * parameters.element_size;
+      std::vector<double> delta      = accepted_deflection, residual, previous;
+      double              relaxation = 1.0;
+      std::vector<double> solved     = accepted_deflection;
+      for (unsigned int k = 0;
+           k < parameters.tool_model.max_coupling_iterations;
+           ++k)
+        {
+          tool_surface->set_deflection(delta);
+          // Under force control the sheet follows the tool's mean sinking as
+          // a whole; moving it along keeps its contact points closed at the
+          // start of Newton's iteration (open, they leave the floating sheet
+          // without stiffness).
+          if (!fix_master)
+            {
+              double mean_change = 0.0;
+              for (unsigned int i = 0; i < delta.size(); ++i)
+                mean_change += (delta[i] - solved[i]) / delta.size();
+              for (dealii::types::global_dof_index d = 0;
+                   d < dof_handler.n_dofs();
+                   ++d)
+                if (is_y_dof[d])
+                  trial.solution[d] += mean_change;
+            }
+          solved = delta;
+          if (!solve(force, fix_master, newton_iterations))
+            break;
+          std::array<std::vector<double>, dim> forces;
+          for (auto &f : forces)
+            f.assign(tool_surface->n_grid_nodes(), 0.0);
+          // The tool carries the opposite of the sheet's tractions, of the
+          // cut-out and of its periodic images (the sheet is periodic with
+          // lambda and covers the whole 3 lambda of the tool, which is
+          // periodic with 3 lambda).
+          unsigned int point = 0;
+          for (const auto &face : contact_faces)
+            for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
+              if (responses[point].active)
+                {
+                  const auto  &offsets = face.tributary_offsets[q];
+                  const double share   = face.JxW[q] / offsets.size();
+                  for (const auto &offset : offsets)
+                    for (unsigned int image = 0; image < 3; ++image)
+                      {
+                        auto xi = responses[point].surface_point;
+                        xi[0] = std::fmod(xi[0] + offset[0] + image * period_x,
+                                          3.0 * period_x);
+                        if (dim == 3)
+                          xi[dim - 2] += offset[dim - 1];
+                        for (unsigned int c = 0; c < dim; ++c)
+                          tool_surface->deposit(xi,
+                                                -responses[point].traction[c] *
+                                                  share,
+                                                forces[c]);
+                      }
+                }
+          const std::vector<double> response = elastic_tool->deflection(forces);
+
+          residual.resize(delta.size());
+          double change = 0.0;
+          for (unsigned int i = 0; i < delta.size(); ++i)
+            {
+              residual[i] = response[i] - delta[i];
+              change      = std::max(change, std::abs(residual[i]));
+            }
+          if (change <= tolerance)
+            {
+              trial_deflection = delta;
+              return true;
+            }
+          if (!previous.empty())
+            {
+              double numerator = 0.0, denominator = 0.0;
+              for (unsigned int i = 0; i < delta.size(); ++i)
+                {
+                  const double d = residual[i] - previous[i];
+                  numerator += previous[i] * d;
+                  denominator += d * d;
+                }
+              if (denominator > 0.0)
+                relaxation = -relaxation * numerator / denominator;
+            }
+          for (unsigned int i = 0; i < delta.size(); ++i)
+            delta[i] += relaxation * residual[i];
+          previous = residual;
+        }
+      tool_surface->set_deflection(accepted_deflection);
+      return false;
     }
 
 
@@ -623,6 +767,8 @@ namespace surfin
         }
       trial.plastic = updated_plastic;
       accepted      = trial;
+      if (elastic_tool)
+        accepted_deflection = trial_deflection;
     }
 
 
@@ -661,6 +807,12 @@ namespace surfin
       result.passover      = passover;
       result.cycles_before = cycles;
       reset_sheet();
+      if (elastic_tool)
+        {
+          // A new sheet: the tool is unloaded.
+          accepted_deflection.assign(tool_surface->n_grid_nodes(), 0.0);
+          tool_surface->set_deflection(accepted_deflection);
+        }
       nodal_volume.assign(tool_surface->n_grid_nodes(), 0.0);
       double volume = 0.0;
 
@@ -738,7 +890,7 @@ namespace surfin
         trial = accepted;
         prepare(value);
         unsigned int newton = 0;
-        const bool   ok     = solve(applied, fix_master, newton);
+        const bool   ok     = solve_with_tool(applied, fix_master, newton);
         result.newton_iterations += newton;
         return std::make_pair(ok, newton);
       };
@@ -1102,6 +1254,8 @@ namespace surfin
         throw InputError("resume",
                          file + " is not a restart file of this scene");
       tool_surface->set_wear(depth);
+      if (elastic_tool)
+        elastic_tool->update_geometry();
       return true;
     }
 
@@ -1232,6 +1386,11 @@ namespace surfin
           for (double &d : depth)
             d *= M;
           tool_surface->add_wear(depth);
+          if (elastic_tool)
+            {
+              tool_surface->set_deflection({});
+              elastic_tool->update_geometry();
+            }
           cycles += M;
           result.upscaling           = M;
           result.max_depth_per_cycle = max_depth;

@@ -15,6 +15,7 @@ namespace surfin
                         "sinusoid, flat tool); 3: the full cut-out.");
       prm.enter_subsection("tool");
       ToolSurfaceParameters::declare_parameters(prm);
+      ToolModelParameters::declare_parameters(prm);
       prm.leave_subsection();
 
       prm.enter_subsection("sheet");
@@ -212,7 +213,10 @@ namespace surfin
     WearRunoverParameters::parse_parameters(dealii::ParameterHandler &prm,
                                             const int                 dim)
     {
-      in_subsection(prm, "tool", [&]() { tool.parse_parameters(prm, dim); });
+      in_subsection(prm, "tool", [&]() {
+        tool.parse_parameters(prm, dim);
+        tool_model.parse_parameters(prm);
+      });
       in_subsection(prm, "sheet", [&]() {
         element_size = get_positive_double(prm, "element size");
         contact_element_factor =

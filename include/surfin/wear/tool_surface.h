@@ -4,6 +4,7 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,20 @@ namespace surfin
       dealii::Point<dim>
       point(const SurfacePoint &xi) const;
 
+      /// Cells of the wear grid: n_x along the 3 lambda in x, n_z (periodic)
+      /// along lambda_lat (1 in 2d).
+      std::array<unsigned int, 2>
+      grid_cells() const
+      {
+        return {{n_x, n_z}};
+      }
+
+      /// The elastic deflection delta of the surface at the grid nodes
+      /// (ElasticTool); the surface is h_0 - w + delta, delta interpolated
+      /// like the wear. Empty for the rigid tool.
+      void
+      set_deflection(const std::vector<double> &delta);
+
       /// Number of wear grid nodes; their coordinates and projected areas.
       unsigned int
       n_grid_nodes() const
@@ -136,6 +151,7 @@ namespace surfin
       unsigned int          n_x, n_z;
       double                h_x, h_z;
       std::vector<double>   wear_depth_values;
+      std::vector<double>   deflection_values;
 
       double
       initial_height(const SurfacePoint &xi,
@@ -143,13 +159,14 @@ namespace surfin
                      const unsigned int  a = 0,
                      const unsigned int  b = 0) const;
 
-      /// Interpolated wear and its derivatives: order 0 value, 1 the
-      /// gradient component a, 2 the hessian component (a, b).
+      /// Interpolated lowering w - delta of the surface and its
+      /// derivatives: order 0 value, 1 the gradient component a, 2 the
+      /// hessian component (a, b).
       double
-      interpolated_wear(const SurfacePoint &xi,
-                        const unsigned int  order,
-                        const unsigned int  a = 0,
-                        const unsigned int  b = 0) const;
+      interpolated_lowering(const SurfacePoint &xi,
+                            const unsigned int  order,
+                            const unsigned int  a = 0,
+                            const unsigned int  b = 0) const;
     };
   } // namespace wear
 } // namespace surfin

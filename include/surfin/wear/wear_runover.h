@@ -13,6 +13,7 @@
 #include <surfin/materials/friction_law.h>
 #include <surfin/materials/solid_material.h>
 #include <surfin/solid/fbar_element.h>
+#include <surfin/wear/elastic_tool.h>
 #include <surfin/wear/rigid_surface_contact.h>
 #include <surfin/wear/tool_surface.h>
 
@@ -35,6 +36,7 @@ namespace surfin
     struct WearRunoverParameters
     {
       ToolSurfaceParameters tool;
+      ToolModelParameters   tool_model;
 
       // sheet
       double                             element_size           = 0.01;
@@ -173,6 +175,14 @@ namespace surfin
       double
       periodicity_mismatch() const;
 
+      /// The surface deflection of the elastic tool at its grid nodes in the
+      /// last accepted increment (empty for the rigid tool).
+      const std::vector<double> &
+      tool_deflection() const
+      {
+        return accepted_deflection;
+      }
+
       /// The contact pressure at each contact point after the last
       /// accepted increment (zero where the contact is open).
       std::vector<double>
@@ -186,6 +196,10 @@ namespace surfin
       std::unique_ptr<materials::SolidMaterial> material;
       std::unique_ptr<solid::FBarElement<dim>>  element;
       std::unique_ptr<RigidSurfaceContact<dim>> contact;
+      /// The deformable tool (b), null for the rigid tool (a); the surface
+      /// deflection of the accepted and the trial increment.
+      std::unique_ptr<ElasticTool<dim>> elastic_tool;
+      std::vector<double>               accepted_deflection, trial_deflection;
 
       dealii::Triangulation<dim> triangulation;
       dealii::FESystem<dim>      fe;
@@ -203,7 +217,7 @@ namespace surfin
       dealii::types::global_dof_index              master_dof         = 0;
       std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs,
         top_z_dofs;
-      std::vector<bool> is_x_dof;
+      std::vector<bool> is_x_dof, is_y_dof;
       std::vector<std::pair<dealii::types::global_dof_index,
                             dealii::types::global_dof_index>>
         periodic_pairs;
@@ -219,6 +233,13 @@ namespace surfin
         std::vector<std::vector<double>> shape;
         std::vector<dealii::Point<dim>>  reference_points;
         std::vector<double>              JxW;
+        /// Per contact point, the offsets (in the reference configuration,
+        /// along the face) of equally weighted sample points that tile the
+        /// point's share of the face: the Gauss weights cut the face into
+        /// tributary rectangles. The elastic tool is loaded through them, so
+        /// that a uniform traction gives the exact consistent nodal loads on
+        /// the tool's grid up to the sampling error.
+        std::vector<std::vector<dealii::Tensor<1, dim>>> tributary_offsets;
       };
       std::vector<ContactFace> contact_faces;
       unsigned int             n_contact_points = 0;
@@ -279,6 +300,17 @@ namespace surfin
       double
       contact_step_limit(const dealii::Vector<double> &update,
                          const double                  penetration) const;
+      /// The tributary sample offsets of the contact points of @p face.
+      void
+      add_tributary_offsets(
+        const typename dealii::DoFHandler<dim>::face_iterator &bottom_face,
+        ContactFace                                           &face) const;
+      /// solve() for the rigid tool; for the elastic tool solve() and the
+      /// tool in turn until the surface deflection is converged.
+      bool
+      solve_with_tool(const double  force,
+                      const bool    fix_master,
+                      unsigned int &newton_iterations);
       /// Newton (inside Uzawa) for the trial state; false if it fails.
       bool
       solve(const double  force,
