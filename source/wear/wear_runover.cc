@@ -254,7 +254,8 @@ namespace surfin
                     face_values.quadrature_point(q));
                   face.JxW.push_back(face_values.JxW(q));
                 }
-              add_tributary_offsets(cell->face(f), face);
+              if (elastic_tool)
+                add_tributary_offsets(cell->face(f), face);
               n_contact_points += face_quadrature.size();
               contact_faces.push_back(face);
             }

@@ -238,7 +238,8 @@ namespace surfin
         /// point's share of the face: the Gauss weights cut the face into
         /// tributary rectangles. The elastic tool is loaded through them, so
         /// that a uniform traction gives the exact consistent nodal loads on
-        /// the tool's grid up to the sampling error.
+        /// the tool's grid up to the sampling error. Empty for the rigid
+        /// tool.
         std::vector<std::vector<dealii::Tensor<1, dim>>> tributary_offsets;
       };
       std::vector<ContactFace> contact_faces;
