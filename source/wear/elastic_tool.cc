@@ -111,7 +111,6 @@ namespace surfin
 
       dof_handler.distribute_dofs(fe);
       constraints.clear();
-      dealii::DoFTools::make_hanging_node_constraints(dof_handler, constraints);
       // Periodic in x (the 3 lambda of the tool; the sheet's periodic
       // images load it with period lambda) and in z; fixed at the bottom.
       make_x_z_periodicity_constraints(dof_handler, constraints);

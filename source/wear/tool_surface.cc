@@ -336,10 +336,8 @@ namespace surfin
 
 
     template <int dim>
-    void
-    ToolSurface<dim>::deposit(const SurfacePoint  &xi,
-                              const double         volume,
-                              std::vector<double> &nodal_volume) const
+    std::array<std::pair<unsigned int, double>, 4>
+    ToolSurface<dim>::deposit_weights(const SurfacePoint &xi) const
     {
       const double s  = xi[0] / h_x;
       const int    ix = std::clamp(static_cast<int>(std::floor(s)),
@@ -357,11 +355,25 @@ namespace surfin
           wz = {{{static_cast<unsigned int>(((jz % n) + n) % n), 1.0 - tz},
                  {static_cast<unsigned int>(((jz + 1) % n + n) % n), tz}}};
         }
-      for (const auto &[iz, w] : wz)
+      std::array<std::pair<unsigned int, double>, 4> weights;
+      for (unsigned int k = 0; k < 2; ++k)
         {
-          nodal_volume[ix * n_z + iz] += (1.0 - tx) * w * volume;
-          nodal_volume[(ix + 1) * n_z + iz] += tx * w * volume;
+          const auto &[iz, w] = wz[k];
+          weights[2 * k]      = {ix * n_z + iz, (1.0 - tx) * w};
+          weights[2 * k + 1]  = {(ix + 1) * n_z + iz, tx * w};
         }
+      return weights;
+    }
+
+
+    template <int dim>
+    void
+    ToolSurface<dim>::deposit(const SurfacePoint  &xi,
+                              const double         volume,
+                              std::vector<double> &nodal_volume) const
+    {
+      for (const auto &[node, weight] : deposit_weights(xi))
+        nodal_volume[node] += weight * volume;
     }
 
 

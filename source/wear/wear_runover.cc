@@ -543,11 +543,11 @@ namespace surfin
                                           3.0 * period_x);
                         if (dim == 3)
                           xi[dim - 2] += offset[dim - 1];
-                        for (unsigned int c = 0; c < dim; ++c)
-                          tool_surface->deposit(xi,
-                                                -responses[point].traction[c] *
-                                                  share,
-                                                forces[c]);
+                        for (const auto &[node, weight] :
+                             tool_surface->deposit_weights(xi))
+                          for (unsigned int c = 0; c < dim; ++c)
+                            forces[c][node] +=
+                              weight * (-responses[point].traction[c] * share);
                       }
                 }
           const std::vector<double> response = elastic_tool->deflection(forces);

@@ -106,8 +106,8 @@ namespace surfin
       dealii::SparseMatrix<double>      stiffness;
       dealii::SparseDirectUMFPACK       factors;
 
-      /// The reference (unworn) position of every vertex, by vertex index,
-      /// and its height fraction (0 at the bottom, 1 at the top).
+      /// The position of every vertex in the flat block (top at y = 0), by
+      /// vertex index; update_geometry() maps it onto the worn surface.
       std::vector<dealii::Point<dim>> initial_vertices;
       /// The dofs of the top vertex of each grid node.
       std::vector<std::array<dealii::types::global_dof_index, dim>> grid_dofs;

@@ -116,7 +116,13 @@ namespace surfin
       double
       grid_node_area(const unsigned int i) const;
 
-      /// Adds @p volume at @p xi to @p nodal_volume (size n_grid_nodes()).
+      /// The grid nodes around @p xi and their linear (bilinear) weights,
+      /// which sum to one (in 2d the last two weights are zero).
+      std::array<std::pair<unsigned int, double>, 4>
+      deposit_weights(const SurfacePoint &xi) const;
+
+      /// Adds @p volume at @p xi to @p nodal_volume (size n_grid_nodes())
+      /// with deposit_weights().
       void
       deposit(const SurfacePoint  &xi,
               const double         volume,
