@@ -182,6 +182,68 @@ namespace surfin
         return 0.5 * G * (contract(C_iso, C_v_inv) - 3.0) +
                0.25 * K * ((J_e * J_e - 1.0) - 2.0 * log(J_e));
       }
+
+      /// The temperature-only part of the law: melt fraction (5.10) and its
+      /// rate, the part's density and volume fractions (Algorithm 3, lines
+      /// 4-11 and 27), heat capacity (5.42 without chi), conductivity
+      /// (5.44), and the caloric part of the heat source D - theta dD/dtheta
+      /// of (5.37)-(5.38): with the energies (5.33)-(5.34) it is
+      /// rho_0 [-(c_mel - c_sol) theta_abs - L_sol / rho_sol] d zeta / dt.
+      template <typename Number>
+      struct CaloricPart
+      {
+        Number zeta_mel, zeta_rate, xi_sol, xi_mel, heat_capacity,
+          heat_conductivity, heat_source;
+        double density;
+      };
+
+      template <typename Number>
+      CaloricPart<Number>
+      caloric_part(const PhaseMixtureParameters &p,
+                   const Number                 &theta,
+                   const double                  old_temperature,
+                   const double                  time_step,
+                   const PartState              &part)
+      {
+        using std::tanh;
+        const auto  &melt  = p.melt;
+        const auto  &solid = p.solid;
+        const double range = p.melt_range;
+        // Number, not auto: Sacado's expression templates must not outlive
+        // the temporaries they refer to.
+        const auto zeta = [&](const Number &t) -> Number {
+          return 0.5 * (tanh(2.0 / range * (t - p.melt_temperature)) + 1.0);
+        };
+        CaloricPart<Number> c;
+        c.zeta_mel = zeta(theta);
+        if (p.transformation_rate ==
+            PhaseMixtureParameters::TransformationRate::tangent)
+          {
+            const Number t = tanh(2.0 / range * (theta - p.melt_temperature));
+            c.zeta_rate =
+              (1.0 - t * t) / range * (theta - old_temperature) / time_step;
+          }
+        else
+          c.zeta_rate =
+            (c.zeta_mel - zeta(Number(old_temperature))) / time_step;
+        c.density = part.initial_phase == PartState::InitialPhase::solid
+                      ? solid.density
+                      : melt.density;
+        c.xi_mel  = c.zeta_mel * c.density / melt.density;
+        c.xi_sol  = (1.0 - c.zeta_mel) * c.density / solid.density;
+        c.heat_capacity =
+          c.xi_sol * solid.density * solid.specific_heat_capacity +
+          c.xi_mel * melt.density * melt.specific_heat_capacity;
+        c.heat_conductivity = c.xi_sol * solid.heat_conductivity +
+                              c.xi_mel * melt.heat_conductivity;
+        c.heat_source =
+          c.density *
+          (-(melt.specific_heat_capacity - solid.specific_heat_capacity) *
+             (theta - p.absolute_zero) -
+           solid.specific_latent_heat) *
+          c.zeta_rate;
+        return c;
+      }
     } // namespace
 
 
@@ -373,6 +435,28 @@ namespace surfin
     }
 
 
+    CaloricResponse
+    PhaseMixture::caloric_response(const double     theta_in,
+                                   const double     old_temperature,
+                                   const double     time_step,
+                                   const PartState &part) const
+    {
+      using AD = Sacado::Fad::SFad<double, 1>;
+      const AD              theta(1, 0, theta_in);
+      const CaloricPart<AD> c =
+        caloric_part(coefficients, theta, old_temperature, time_step, part);
+      CaloricResponse response;
+      response.melt_fraction                = c.zeta_mel.val();
+      response.heat_capacity                = c.heat_capacity.val();
+      response.heat_capacity_derivative     = c.heat_capacity.dx(0);
+      response.heat_conductivity            = c.heat_conductivity.val();
+      response.heat_conductivity_derivative = c.heat_conductivity.dx(0);
+      response.heat_source                  = c.heat_source.val();
+      response.heat_source_derivative       = c.heat_source.dx(0);
+      return response;
+    }
+
+
     PhaseMixtureResponse
     PhaseMixture::evaluate(
       const dealii::Tensor<2, 3>          &F_in,
@@ -409,34 +493,22 @@ namespace surfin
         for (auto &c : row)
           c *= scale;
 
-      // Phase evolution (5.10), (5.11).
-      const double range = coefficients.melt_range;
-      const AD     zeta_mel =
-        0.5 *
-        (tanh(2.0 / range * (theta - coefficients.melt_temperature)) + 1.0);
-      AD zeta_rate;
-      if (coefficients.transformation_rate ==
-          PhaseMixtureParameters::TransformationRate::tangent)
-        {
-          const AD t =
-            tanh(2.0 / range * (theta - coefficients.melt_temperature));
-          zeta_rate =
-            (1.0 - t * t) / range * (theta - old_temperature) / time_step;
-        }
-      else
-        zeta_rate = (zeta_mel - melt_fraction(old_temperature)) / time_step;
-
-      // Part-related parameters, Algorithm 3, lines 4-8.
-      const bool starts_solid =
+      // Phase evolution, part-related parameters, heat capacity,
+      // conductivity and the caloric heat source.
+      const CaloricPart<AD> caloric =
+        caloric_part(coefficients, theta, old_temperature, time_step, part);
+      const AD    &zeta_mel  = caloric.zeta_mel;
+      const AD    &zeta_rate = caloric.zeta_rate;
+      const double rho_0     = caloric.density;
+      const bool   starts_solid =
         part.initial_phase == PartState::InitialPhase::solid;
       const double J_tra_sol =
         starts_solid ? 1.0 : 1.0 / coefficients.transformation_stretch;
       const double J_tra_mel =
         starts_solid ? coefficients.transformation_stretch : 1.0;
-      const double theta_ref_sol = starts_solid
-                                     ? part.initial_temperature
-                                     : coefficients.melt_temperature - range;
-      const double rho_0         = starts_solid ? solid.density : melt.density;
+      const double theta_ref_sol =
+        starts_solid ? part.initial_temperature
+                     : coefficients.melt_temperature - coefficients.melt_range;
 
       // Volumetric deformation, line 13.
       const AD J_thm_sol =
@@ -535,31 +607,24 @@ namespace surfin
         F, F_inv, C, J, C_v_mel_inv, AD(G_mel), AD(K_mel), J_e_mel);
       const Matrix<AD> P_sol =
         phase_stress(F, F_inv, C, J, C_v_old_inv, G_sol, K_sol, J_e_sol);
-      const AD xi_mel = zeta_mel * rho_0 / melt.density;
-      const AD xi_sol = (1.0 - zeta_mel) * rho_0 / solid.density;
-      const AD c_0    = xi_sol * solid.density * solid.specific_heat_capacity +
-                     xi_mel * melt.density * melt.specific_heat_capacity;
-      const AD k_0 =
-        xi_sol * solid.heat_conductivity + xi_mel * melt.heat_conductivity;
+      const AD &xi_mel = caloric.xi_mel;
+      const AD &xi_sol = caloric.xi_sol;
+      const AD &c_0    = caloric.heat_capacity;
+      const AD &k_0    = caloric.heat_conductivity;
 
-      // Heat source of the transformation, line 31: D - theta dD/dtheta of
-      // (5.37)-(5.38) at fixed rate, worked out: the caloric parts give
-      // -(c_mel - c_sol) theta_abs - L_sol/rho_sol, the mechanical ones
-      // psi/rho - theta_abs dpsi/dtheta / rho with (5.39).
+      // The mechanical part of the heat source D - theta dD/dtheta of
+      // (5.37)-(5.38): psi/rho - theta_abs dpsi/dtheta / rho with (5.39).
       const AD theta_abs = theta - coefficients.absolute_zero;
       const AD psi_sol =
         phase_energy(C_iso, C_v_old_inv, G_sol, K_sol, J_e_sol);
       const AD psi_mel =
         phase_energy(C_iso, C_v_mel_inv, AD(G_mel), AD(K_mel), J_e_mel);
-      const AD bracket =
-        -(melt.specific_heat_capacity - solid.specific_heat_capacity) *
-          theta_abs -
-        solid.specific_latent_heat +
+      const AD mechanical =
         (psi_sol + theta_abs * 0.5 * K_sol * solid.thermal_expansion *
                      (J_e_sol * J_e_sol - 1.0)) /
           solid.density -
         psi_mel / melt.density;
-      const AD r_mec = rho_0 * bracket * zeta_rate;
+      const AD r_mec = caloric.heat_source + rho_0 * mechanical * zeta_rate;
 
       PhaseMixtureResponse response;
       response.melt_fraction         = zeta_mel.val();

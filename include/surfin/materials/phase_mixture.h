@@ -114,6 +114,16 @@ namespace surfin
       dealii::SymmetricTensor<2, 3> viscous_deformation;
     };
 
+    /// The thermal quantities of a point at rest and free of stress, with
+    /// their theta-derivatives.
+    struct CaloricResponse
+    {
+      double melt_fraction = 0.0;
+      double heat_capacity = 0.0, heat_capacity_derivative = 0.0;
+      double heat_conductivity = 0.0, heat_conductivity_derivative = 0.0;
+      double heat_source = 0.0, heat_source_derivative = 0.0;
+    };
+
     /**
      * The thermo-mechanical phase-transformation law of melt and solid,
      * thesis 5.1 and Algorithm 3: a purely temperature-driven melt fraction
@@ -162,6 +172,19 @@ namespace surfin
                const dealii::SymmetricTensor<2, 3> &old_viscous_deformation,
                const double                         time_step,
                const PartState                     &part) const;
+
+      /**
+       * The thermal part of evaluate() alone: heat capacity, conductivity
+       * and the heat source of the transformation without the mechanical
+       * energies (the model of a heat-conduction problem with phase change
+       * in a body at rest, e.g. the Stefan problem, where deformation
+       * cannot matter).
+       */
+      CaloricResponse
+      caloric_response(const double     theta,
+                       const double     old_temperature,
+                       const double     time_step,
+                       const PartState &part) const;
 
       /// zeta_mel(theta) of (5.10).
       double

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <surfin/materials/phase_mixture.h>
+#include <surfin/thermal/surface_heat_loss.h>
+
+#include <functional>
+#include <vector>
+
+namespace surfin
+{
+  namespace thermal
+  {
+    /// The material of the heat balance at quadrature point q: c_0, k_0
+    /// and the heat source r (the transformation's and any external one)
+    /// with their theta-derivatives, at the temperature theta after a step
+    /// of time_step from old_theta.
+    using HeatBalanceMaterial =
+      std::function<materials::CaloricResponse(const unsigned int q,
+                                               const double       theta,
+                                               const double       old_theta,
+                                               const double       time_step)>;
+
+    /**
+     * Residual and tangent of the implicit-Euler heat balance (2.14)-(2.17)
+     * on one cell of a body at rest (so the configurations B_n and B_0
+     * coincide), with the Fourier flux Q = -k_0 grad theta (5.43):
+     *   r_C = int N_C c_0 (theta - theta_n) / dt + grad N_C . k_0 grad theta
+     *             - N_C r dV,
+     * and its exact derivative in the nodal temperatures (c_0, k_0 and r
+     * depend on theta). @p theta and @p old_theta are the cell's nodal
+     * values in the order of @p fe_values' shape functions, which must be
+     * those of a scalar element. The residual and the tangent (if not
+     * null) are overwritten.
+     */
+    template <int dim>
+    void
+    heat_balance_cell(const dealii::FEValues<dim> &fe_values,
+                      const std::vector<double>   &theta,
+                      const std::vector<double>   &old_theta,
+                      const double                 time_step,
+                      const HeatBalanceMaterial   &material,
+                      dealii::Vector<double>      &residual,
+                      dealii::FullMatrix<double>  *tangent);
+
+    /**
+     * The surface term of (2.14), (2.18), (2.30) on one boundary face:
+     *   r_C = -int N_C Q_sur(theta) dA
+     * for the convection and radiation of @p loss, and its derivative. The
+     * residual and the tangent (if not null) are overwritten.
+     */
+    template <int dim>
+    void
+    surface_heat_loss_face(const dealii::FEFaceValues<dim> &fe_face_values,
+                           const std::vector<double>       &theta,
+                           const SurfaceHeatLoss           &loss,
+                           dealii::Vector<double>          &residual,
+                           dealii::FullMatrix<double>      *tangent);
+  } // namespace thermal
+} // namespace surfin

@@ -1,0 +1,124 @@
+#include <surfin/thermal/heat_balance.h>
+
+namespace surfin
+{
+  namespace thermal
+  {
+    template <int dim>
+    void
+    heat_balance_cell(const dealii::FEValues<dim> &fe_values,
+                      const std::vector<double>   &theta,
+                      const std::vector<double>   &old_theta,
+                      const double                 time_step,
+                      const HeatBalanceMaterial   &material,
+                      dealii::Vector<double>      &residual,
+                      dealii::FullMatrix<double>  *tangent)
+    {
+      const unsigned int n = fe_values.dofs_per_cell;
+      residual.reinit(n);
+      if (tangent)
+        tangent->reinit(n, n);
+      for (const unsigned int q : fe_values.quadrature_point_indices())
+        {
+          double                 theta_q = 0.0, old_q = 0.0;
+          dealii::Tensor<1, dim> grad;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              theta_q += theta[i] * fe_values.shape_value(i, q);
+              old_q += old_theta[i] * fe_values.shape_value(i, q);
+              grad += theta[i] * fe_values.shape_grad(i, q);
+            }
+          const materials::CaloricResponse m =
+            material(q, theta_q, old_q, time_step);
+          const double JxW  = fe_values.JxW(q);
+          const double rate = (theta_q - old_q) / time_step;
+          // Everything that multiplies N_C, and its theta-derivative.
+          const double source = m.heat_capacity * rate - m.heat_source;
+          const double source_derivative = m.heat_capacity_derivative * rate +
+                                           m.heat_capacity / time_step -
+                                           m.heat_source_derivative;
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double                 N_i    = fe_values.shape_value(i, q);
+              const dealii::Tensor<1, dim> grad_i = fe_values.shape_grad(i, q);
+              residual[i] +=
+                (N_i * source + m.heat_conductivity * (grad_i * grad)) * JxW;
+              if (tangent)
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    const double N_j = fe_values.shape_value(j, q);
+                    (*tangent)(i, j) +=
+                      (N_i * source_derivative * N_j +
+                       m.heat_conductivity *
+                         (grad_i * fe_values.shape_grad(j, q)) +
+                       m.heat_conductivity_derivative * (grad_i * grad) * N_j) *
+                      JxW;
+                  }
+            }
+        }
+    }
+
+
+    template <int dim>
+    void
+    surface_heat_loss_face(const dealii::FEFaceValues<dim> &fe_face_values,
+                           const std::vector<double>       &theta,
+                           const SurfaceHeatLoss           &loss,
+                           dealii::Vector<double>          &residual,
+                           dealii::FullMatrix<double>      *tangent)
+    {
+      const unsigned int n = fe_face_values.dofs_per_cell;
+      residual.reinit(n);
+      if (tangent)
+        tangent->reinit(n, n);
+      for (const unsigned int q : fe_face_values.quadrature_point_indices())
+        {
+          double theta_q = 0.0;
+          for (unsigned int i = 0; i < n; ++i)
+            theta_q += theta[i] * fe_face_values.shape_value(i, q);
+          const double flux       = loss.flux(theta_q);
+          const double derivative = loss.flux_derivative(theta_q);
+          const double JxW        = fe_face_values.JxW(q);
+          for (unsigned int i = 0; i < n; ++i)
+            {
+              const double N_i = fe_face_values.shape_value(i, q);
+              residual[i] -= N_i * flux * JxW;
+              if (tangent)
+                for (unsigned int j = 0; j < n; ++j)
+                  (*tangent)(i, j) -=
+                    N_i * derivative * fe_face_values.shape_value(j, q) * JxW;
+            }
+        }
+    }
+
+
+    template void
+    heat_balance_cell<2>(const dealii::FEValues<2> &,
+                         const std::vector<double> &,
+                         const std::vector<double> &,
+                         const double,
+                         const HeatBalanceMaterial &,
+                         dealii::Vector<double> &,
+                         dealii::FullMatrix<double> *);
+    template void
+    heat_balance_cell<3>(const dealii::FEValues<3> &,
+                         const std::vector<double> &,
+                         const std::vector<double> &,
+                         const double,
+                         const HeatBalanceMaterial &,
+                         dealii::Vector<double> &,
+                         dealii::FullMatrix<double> *);
+    template void
+    surface_heat_loss_face<2>(const dealii::FEFaceValues<2> &,
+                              const std::vector<double> &,
+                              const SurfaceHeatLoss &,
+                              dealii::Vector<double> &,
+                              dealii::FullMatrix<double> *);
+    template void
+    surface_heat_loss_face<3>(const dealii::FEFaceValues<3> &,
+                              const std::vector<double> &,
+                              const SurfaceHeatLoss &,
+                              dealii::Vector<double> &,
+                              dealii::FullMatrix<double> *);
+  } // namespace thermal
+} // namespace surfin
