@@ -6,6 +6,43 @@ namespace surfin
   {
     template <int dim>
     void
+    add_heat_balance_point(
+      const dealii::ArrayView<const unsigned int>           &dofs,
+      const dealii::ArrayView<const double>                 &N,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &G,
+      const double                                           theta,
+      const double                                           old_theta,
+      const dealii::Tensor<1, dim>                          &grad_theta,
+      const double                                           time_step,
+      const materials::CaloricResponse                      &m,
+      const double                                           dV,
+      dealii::Vector<double>                                &residual,
+      dealii::FullMatrix<double>                            *tangent)
+    {
+      const double rate = (theta - old_theta) / time_step;
+      // Everything that multiplies N_C, and its theta-derivative.
+      const double source            = m.heat_capacity * rate - m.heat_source;
+      const double source_derivative = m.heat_capacity_derivative * rate +
+                                       m.heat_capacity / time_step -
+                                       m.heat_source_derivative;
+      for (unsigned int a = 0; a < dofs.size(); ++a)
+        {
+          const double G_grad = G[a] * grad_theta;
+          residual[dofs[a]] +=
+            (N[a] * source + m.heat_conductivity * G_grad) * dV;
+          if (tangent)
+            for (unsigned int b = 0; b < dofs.size(); ++b)
+              (*tangent)(dofs[a], dofs[b]) +=
+                (N[a] * source_derivative * N[b] +
+                 m.heat_conductivity * (G[a] * G[b]) +
+                 m.heat_conductivity_derivative * G_grad * N[b]) *
+                dV;
+        }
+    }
+
+
+    template <int dim>
+    void
     heat_balance_cell(const dealii::FEValues<dim> &fe_values,
                       const std::vector<double>   &theta,
                       const std::vector<double>   &old_theta,
@@ -18,43 +55,34 @@ namespace surfin
       residual.reinit(n);
       if (tangent)
         tangent->reinit(n, n);
+      std::vector<unsigned int>           dofs(n);
+      std::vector<double>                 N(n);
+      std::vector<dealii::Tensor<1, dim>> G(n);
+      for (unsigned int i = 0; i < n; ++i)
+        dofs[i] = i;
       for (const unsigned int q : fe_values.quadrature_point_indices())
         {
           double                 theta_q = 0.0, old_q = 0.0;
           dealii::Tensor<1, dim> grad;
           for (unsigned int i = 0; i < n; ++i)
             {
-              theta_q += theta[i] * fe_values.shape_value(i, q);
-              old_q += old_theta[i] * fe_values.shape_value(i, q);
-              grad += theta[i] * fe_values.shape_grad(i, q);
+              N[i] = fe_values.shape_value(i, q);
+              G[i] = fe_values.shape_grad(i, q);
+              theta_q += theta[i] * N[i];
+              old_q += old_theta[i] * N[i];
+              grad += theta[i] * G[i];
             }
-          const materials::CaloricResponse m =
-            material(q, theta_q, old_q, time_step);
-          const double JxW  = fe_values.JxW(q);
-          const double rate = (theta_q - old_q) / time_step;
-          // Everything that multiplies N_C, and its theta-derivative.
-          const double source = m.heat_capacity * rate - m.heat_source;
-          const double source_derivative = m.heat_capacity_derivative * rate +
-                                           m.heat_capacity / time_step -
-                                           m.heat_source_derivative;
-          for (unsigned int i = 0; i < n; ++i)
-            {
-              const double                 N_i    = fe_values.shape_value(i, q);
-              const dealii::Tensor<1, dim> grad_i = fe_values.shape_grad(i, q);
-              residual[i] +=
-                (N_i * source + m.heat_conductivity * (grad_i * grad)) * JxW;
-              if (tangent)
-                for (unsigned int j = 0; j < n; ++j)
-                  {
-                    const double N_j = fe_values.shape_value(j, q);
-                    (*tangent)(i, j) +=
-                      (N_i * source_derivative * N_j +
-                       m.heat_conductivity *
-                         (grad_i * fe_values.shape_grad(j, q)) +
-                       m.heat_conductivity_derivative * (grad_i * grad) * N_j) *
-                      JxW;
-                  }
-            }
+          add_heat_balance_point<dim>(dofs,
+                                      N,
+                                      G,
+                                      theta_q,
+                                      old_q,
+                                      grad,
+                                      time_step,
+                                      material(q, theta_q, old_q, time_step),
+                                      fe_values.JxW(q),
+                                      residual,
+                                      tangent);
         }
     }
 
@@ -92,6 +120,32 @@ namespace surfin
     }
 
 
+    template void
+    add_heat_balance_point<2>(
+      const dealii::ArrayView<const unsigned int> &,
+      const dealii::ArrayView<const double> &,
+      const dealii::ArrayView<const dealii::Tensor<1, 2>> &,
+      const double,
+      const double,
+      const dealii::Tensor<1, 2> &,
+      const double,
+      const materials::CaloricResponse &,
+      const double,
+      dealii::Vector<double> &,
+      dealii::FullMatrix<double> *);
+    template void
+    add_heat_balance_point<3>(
+      const dealii::ArrayView<const unsigned int> &,
+      const dealii::ArrayView<const double> &,
+      const dealii::ArrayView<const dealii::Tensor<1, 3>> &,
+      const double,
+      const double,
+      const dealii::Tensor<1, 3> &,
+      const double,
+      const materials::CaloricResponse &,
+      const double,
+      dealii::Vector<double> &,
+      dealii::FullMatrix<double> *);
     template void
     heat_balance_cell<2>(const dealii::FEValues<2> &,
                          const std::vector<double> &,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deal.II/base/array_view.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -23,6 +24,34 @@ namespace surfin
                                                const double       theta,
                                                const double       old_theta,
                                                const double       time_step)>;
+
+    /**
+     * What one quadrature point adds to the implicit-Euler heat balance
+     * (2.14)-(2.17) and its theta-theta tangent (2.27)-(2.29):
+     *   r_C += [N_C c_0 (theta - theta_n) / dt + G_C . k_0 grad theta
+     *           - N_C r] dV,
+     * with N_C and G_C the value and the referential gradient of the shape
+     * function of the temperature node C (G_C = F_n^T grad_{X_n} N_C in the
+     * updated-Lagrangian form (2.20), grad N_C on a body at rest), grad
+     * theta = sum_D theta_D G_D, dV the referential volume element (J_n^-1
+     * dV_n, (2.19)) and @p material the response at theta. @p dofs holds
+     * the index of each temperature node's unknown in @p residual and
+     * @p tangent (tangent may be null).
+     */
+    template <int dim>
+    void
+    add_heat_balance_point(
+      const dealii::ArrayView<const unsigned int>           &dofs,
+      const dealii::ArrayView<const double>                 &N,
+      const dealii::ArrayView<const dealii::Tensor<1, dim>> &G,
+      const double                                           theta,
+      const double                                           old_theta,
+      const dealii::Tensor<1, dim>                          &grad_theta,
+      const double                                           time_step,
+      const materials::CaloricResponse                      &material,
+      const double                                           dV,
+      dealii::Vector<double>                                &residual,
+      dealii::FullMatrix<double>                            *tangent);
 
     /**
      * Residual and tangent of the implicit-Euler heat balance (2.14)-(2.17)

@@ -1,0 +1,119 @@
+#pragma once
+
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/base/tensor.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <surfin/materials/phase_mixture.h>
+#include <surfin/solid/cell_geometry.h>
+
+#include <vector>
+
+namespace surfin
+{
+  namespace solid
+  {
+    /// History of a quadrature point of the thermo-mechanical element: the
+    /// deformation gradient F_n of B_n with respect to B_0 (plane strain)
+    /// and the isochoric viscous deformation C_mel,v^iso of the melt.
+    struct ThermoMechanicalHistory
+    {
+      dealii::Tensor<2, 3> F_history = dealii::unit_symmetric_tensor<3>();
+      dealii::SymmetricTensor<2, 3> viscous_deformation =
+        dealii::unit_symmetric_tensor<3>();
+    };
+
+    /// What the thermo-mechanical element needs besides geometry and
+    /// unknowns.
+    struct ThermoMechanicalSettings
+    {
+      materials::PhaseMixtureParameters material;
+      bool                              inertia = true;
+      /// Body force per unit mass b (gravity).
+      dealii::Tensor<1, 2> body_force;
+    };
+
+    /**
+     * The monolithic u-theta element of the melt/solid mixture, TRI3 with
+     * displacement and temperature at the corners, in the
+     * updated-Lagrangian form (2.13)-(2.30) on B_n: with G_A = F_n^T
+     * grad_{X_n} N_A and dV_0 = J_n^-1 dV_n,
+     *   r^u_A = int [P G_A + rho_0 N_A (a - b)] dV_0,
+     *   r^theta_C = int [N_C c_0 (theta - theta_n) / dt + G_C . k_0 grad_X
+     *                    theta - N_C (r_mec + r_ext)] dV_0,
+     * a the implicit Euler acceleration (2.22), P, c_0, k_0, r_mec of the
+     * phase-mixture law (Algorithm 3) at F = F_n + sum_A d_A (x) G_A, and
+     * the exact tangent (2.23)-(2.29) with the coupling blocks dP/dtheta
+     * and dr_mec/dF. The unknowns d are the displacement from the mesh
+     * configuration (components 0, 1 of the finite element) and the
+     * temperature (component 2). The surface heat loss of the boundary
+     * edges is a separate term (thermal::SurfaceHeatLoss).
+     */
+    class ThermoMechanicalElement
+    {
+    public:
+      explicit ThermoMechanicalElement(
+        const ThermoMechanicalSettings &settings);
+
+      /**
+       * Residual and (if @p tangent is not null) tangent of the cell of
+       * @p geometry in the part @p part, with the local dof values @p d
+       * now, @p d_old at t_n and the velocity @p velocity at t_n, and the
+       * external volumetric heat source @p external_heat_source (W/mm^3).
+       * Throws StepFailure where J <= 0 or the law's local iteration
+       * fails.
+       */
+      void
+      assemble(
+        const CellGeometry                                        &geometry,
+        const std::vector<ThermoMechanicalHistory>::const_iterator history,
+        const materials::PartState                                &part,
+        const dealii::Vector<double>                              &d,
+        const dealii::Vector<double>                              &d_old,
+        const dealii::Vector<double>                              &velocity,
+        const double                                               dt,
+        const double                external_heat_source,
+        dealii::Vector<double>     &residual,
+        dealii::FullMatrix<double> *tangent) const;
+
+      /// The history at the end of a converged step.
+      void
+      updated_history(
+        const CellGeometry                                        &geometry,
+        const std::vector<ThermoMechanicalHistory>::const_iterator history,
+        const materials::PartState                                &part,
+        const dealii::Vector<double>                              &d,
+        const dealii::Vector<double>                              &d_old,
+        const double                                               dt,
+        std::vector<ThermoMechanicalHistory>::iterator updated) const;
+
+      const materials::PhaseMixture &
+      law() const
+      {
+        return material;
+      }
+
+    private:
+      ThermoMechanicalSettings settings;
+      materials::PhaseMixture  material;
+
+      /// F, theta, theta_n and the referential gradients at point q.
+      struct PointState
+      {
+        dealii::Tensor<2, 3>              F;
+        double                            theta = 0.0, old_theta = 0.0;
+        dealii::Tensor<1, 2>              grad_theta;
+        double                            dV0 = 0.0;
+        std::vector<dealii::Tensor<1, 2>> G;
+      };
+      void
+      point_state(const CellGeometry            &geometry,
+                  const unsigned int             q,
+                  const ThermoMechanicalHistory &history,
+                  const dealii::Vector<double>  &d,
+                  const dealii::Vector<double>  &d_old,
+                  PointState                    &state) const;
+    };
+  } // namespace solid
+} // namespace surfin

@@ -1,0 +1,221 @@
+#include <surfin/solid/element_kernel.h>
+#include <surfin/solid/thermo_mechanical_element.h>
+#include <surfin/thermal/heat_balance.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace surfin
+{
+  namespace solid
+  {
+    using dealii::Tensor;
+
+    ThermoMechanicalElement::ThermoMechanicalElement(
+      const ThermoMechanicalSettings &settings)
+        : settings(settings)
+        , material(settings.material)
+    {
+    }
+
+
+    void
+    ThermoMechanicalElement::point_state(const CellGeometry &geometry,
+                                         const unsigned int  q,
+                                         const ThermoMechanicalHistory &history,
+                                         const dealii::Vector<double>  &d,
+                                         const dealii::Vector<double>  &d_old,
+                                         PointState &state) const
+    {
+      const auto        &fe  = geometry.get_fe();
+      const unsigned int n   = fe.n_dofs_per_cell();
+      const auto        &F_n = history.F_history;
+      state.dV0              = geometry.JxW(q) / determinant(F_n);
+      state.F                = F_n;
+      state.theta            = 0.0;
+      state.old_theta        = 0.0;
+      state.grad_theta       = 0;
+      state.G.resize(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const Tensor<1, 2> &g = geometry.shape_grad(i, q);
+          for (unsigned int L = 0; L < 2; ++L)
+            state.G[i][L] = g[0] * F_n[0][L] + g[1] * F_n[1][L];
+          const unsigned int c = fe.system_to_component_index(i).first;
+          if (c < 2)
+            for (unsigned int L = 0; L < 2; ++L)
+              state.F[c][L] += d[i] * state.G[i][L];
+          else
+            {
+              state.theta += d[i] * geometry.shape_value(i, q);
+              state.old_theta += d_old[i] * geometry.shape_value(i, q);
+              state.grad_theta += d[i] * state.G[i];
+            }
+        }
+      const double J = determinant(state.F);
+      if (!(J > 0.0) || !std::isfinite(J))
+        throw StepFailure("J = det F <= 0 at a quadrature point");
+    }
+
+
+    void
+    ThermoMechanicalElement::assemble(
+      const CellGeometry                                        &geometry,
+      const std::vector<ThermoMechanicalHistory>::const_iterator history,
+      const materials::PartState                                &part,
+      const dealii::Vector<double>                              &d,
+      const dealii::Vector<double>                              &d_old,
+      const dealii::Vector<double>                              &velocity,
+      const double                                               dt,
+      const double                external_heat_source,
+      dealii::Vector<double>     &residual,
+      dealii::FullMatrix<double> *tangent) const
+    {
+      const auto        &fe = geometry.get_fe();
+      const unsigned int n  = fe.n_dofs_per_cell();
+      residual              = 0;
+      if (tangent)
+        *tangent = 0;
+
+      std::vector<unsigned int> u_dofs, theta_dofs;
+      for (unsigned int i = 0; i < n; ++i)
+        (fe.system_to_component_index(i).first < 2 ? u_dofs : theta_dofs)
+          .push_back(i);
+      std::vector<double>       N_theta(theta_dofs.size());
+      std::vector<Tensor<1, 2>> G_theta(theta_dofs.size());
+
+      PointState state;
+      for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
+        {
+          point_state(geometry, q, history[q], d, d_old, state);
+          materials::PhaseMixtureResponse m;
+          try
+            {
+              m = material.evaluate(state.F,
+                                    state.theta,
+                                    state.old_theta,
+                                    history[q].viscous_deformation,
+                                    dt,
+                                    part);
+            }
+          catch (const std::runtime_error &failure)
+            {
+              throw StepFailure(failure.what());
+            }
+          const double dV0 = state.dV0;
+
+          // Momentum: stress, inertia (2.22) and body force.
+          Tensor<1, 2> acceleration;
+          if (settings.inertia)
+            for (const unsigned int i : u_dofs)
+              acceleration[fe.system_to_component_index(i).first] +=
+                geometry.shape_value(i, q) *
+                ((d[i] - d_old[i]) / dt - velocity[i]) / dt;
+          const double rho = m.density;
+          for (const unsigned int i : u_dofs)
+            {
+              const unsigned int  c = fe.system_to_component_index(i).first;
+              const Tensor<1, 2> &G = state.G[i];
+              residual[i] +=
+                (m.piola_stress[c][0] * G[0] + m.piola_stress[c][1] * G[1] +
+                 rho * geometry.shape_value(i, q) *
+                   (acceleration[c] - settings.body_force[c])) *
+                dV0;
+            }
+
+          // Energy, with the external source added to the law's.
+          materials::CaloricResponse caloric;
+          caloric.melt_fraction                = m.melt_fraction;
+          caloric.heat_capacity                = m.heat_capacity;
+          caloric.heat_capacity_derivative     = m.heat_capacity_derivative;
+          caloric.heat_conductivity            = m.heat_conductivity;
+          caloric.heat_conductivity_derivative = m.heat_conductivity_derivative;
+          caloric.heat_source            = m.heat_source + external_heat_source;
+          caloric.heat_source_derivative = m.heat_source_temperature_derivative;
+          for (unsigned int a = 0; a < theta_dofs.size(); ++a)
+            {
+              N_theta[a] = geometry.shape_value(theta_dofs[a], q);
+              G_theta[a] = state.G[theta_dofs[a]];
+            }
+          thermal::add_heat_balance_point<2>(theta_dofs,
+                                             N_theta,
+                                             G_theta,
+                                             state.theta,
+                                             state.old_theta,
+                                             state.grad_theta,
+                                             dt,
+                                             caloric,
+                                             dV0,
+                                             residual,
+                                             tangent);
+          if (!tangent)
+            continue;
+
+          for (const unsigned int i : u_dofs)
+            {
+              const unsigned int  c  = fe.system_to_component_index(i).first;
+              const Tensor<1, 2> &Gi = state.G[i];
+              const double        Ni = geometry.shape_value(i, q);
+              for (const unsigned int j : u_dofs)
+                {
+                  // K^uu (2.24) and the mass of (2.23).
+                  const unsigned int  k = fe.system_to_component_index(j).first;
+                  const Tensor<1, 2> &Gj = state.G[j];
+                  double              K  = 0.0;
+                  for (unsigned int J = 0; J < 2; ++J)
+                    for (unsigned int L = 0; L < 2; ++L)
+                      K +=
+                        Gi[J] * m.piola_stress_derivative[c][J][k][L] * Gj[L];
+                  if (settings.inertia && c == k)
+                    K += rho * Ni * geometry.shape_value(j, q) / (dt * dt);
+                  (*tangent)(i, j) += K * dV0;
+                }
+              // K^u theta (2.25).
+              for (unsigned int b = 0; b < theta_dofs.size(); ++b)
+                (*tangent)(i, theta_dofs[b]) +=
+                  (Gi[0] * m.piola_stress_temperature_derivative[c][0] +
+                   Gi[1] * m.piola_stress_temperature_derivative[c][1]) *
+                  N_theta[b] * dV0;
+            }
+          // K^theta u (2.26): only the heat source depends on F.
+          for (unsigned int a = 0; a < theta_dofs.size(); ++a)
+            for (const unsigned int j : u_dofs)
+              {
+                const unsigned int  k  = fe.system_to_component_index(j).first;
+                const Tensor<1, 2> &Gj = state.G[j];
+                (*tangent)(theta_dofs[a], j) -=
+                  N_theta[a] *
+                  (m.heat_source_derivative[k][0] * Gj[0] +
+                   m.heat_source_derivative[k][1] * Gj[1]) *
+                  dV0;
+              }
+        }
+    }
+
+
+    void
+    ThermoMechanicalElement::updated_history(
+      const CellGeometry                                        &geometry,
+      const std::vector<ThermoMechanicalHistory>::const_iterator history,
+      const materials::PartState                                &part,
+      const dealii::Vector<double>                              &d,
+      const dealii::Vector<double>                              &d_old,
+      const double                                               dt,
+      std::vector<ThermoMechanicalHistory>::iterator             updated) const
+    {
+      PointState state;
+      for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
+        {
+          point_state(geometry, q, history[q], d, d_old, state);
+          const auto m                   = material.evaluate(state.F,
+                                           state.theta,
+                                           state.old_theta,
+                                           history[q].viscous_deformation,
+                                           dt,
+                                           part);
+          updated[q].F_history           = state.F;
+          updated[q].viscous_deformation = m.viscous_deformation;
+        }
+    }
+  } // namespace solid
+} // namespace surfin

@@ -1,0 +1,219 @@
+// The monolithic u-theta TRI3 element of the melt/solid mixture:
+// - its tangent (all four blocks: K^uu with inertia, K^u theta, K^theta u
+//   and K^theta theta) against central finite differences of its residual,
+//   updated Lagrangian on B_n with a non-trivial F_n and viscous history,
+//   for a warm solid plate cell and for a stream cell in the melt range;
+// - states with a known answer: a plate cell expanded freely by its
+//   thermal stretch J_thm^(1/3) at a uniform temperature (in all three
+//   directions: the history carries the out-of-plane stretch) has no nodal
+//   forces, and a cell heated adiabatically by r_ext at a uniform
+//   temperature has no thermal residual when theta - theta_n =
+//   r_ext dt / c_0 (the energy balance (2.5) without conduction).
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/tria.h>
+
+#include <surfin/solid/element_kernel.h>
+#include <surfin/solid/thermo_mechanical_element.h>
+
+#include <cmath>
+#include <iostream>
+
+using namespace dealii;
+using namespace surfin::solid;
+using surfin::materials::PartState;
+
+namespace
+{
+  struct Cell
+  {
+    Triangulation<2>  tria;
+    FESystem<2>       fe{FE_SimplexP<2>(1), 2, FE_SimplexP<2>(1), 1};
+    CellGeometryTable table;
+
+    Cell()
+    {
+      const std::vector<Point<2>> vertices = {Point<2>(0.0, 0.0),
+                                              Point<2>(0.03, 0.004),
+                                              Point<2>(0.008, 0.025)};
+      std::vector<CellData<2>>    cells(1, CellData<2>(3));
+      cells[0].vertices = {0, 1, 2};
+      tria.create_triangulation(vertices, cells, SubCellData());
+      table.reinit(fe, three_point_triangle_rule(), vertices, {{0, 1, 2}});
+    }
+  };
+
+  void
+  check_tangent(const char                                 *name,
+                const ThermoMechanicalElement              &element,
+                const Cell                                 &cell,
+                const PartState                            &part,
+                const std::vector<ThermoMechanicalHistory> &history,
+                const std::array<double, 3>                &theta,
+                const std::array<double, 3>                &old_theta)
+  {
+    const auto         geometry = cell.table.cell(0);
+    const unsigned int n        = cell.fe.n_dofs_per_cell();
+    Vector<double>     d(n), d_old(n), v(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const auto [c, node] = cell.fe.system_to_component_index(i);
+        if (c == 2)
+          {
+            d[i]     = theta[node];
+            d_old[i] = old_theta[node];
+          }
+        else
+          {
+            d[i]     = 4e-4 * std::sin(1.7 * i + 0.3);
+            d_old[i] = 1e-4 * std::cos(0.9 * i);
+            v[i]     = 0.05 * std::sin(0.4 * i);
+          }
+      }
+    const double       dt = 1e-3, r_ext = 20.0;
+    FullMatrix<double> K(n, n);
+    Vector<double>     r(n), r_plus(n), r_minus(n);
+    element.assemble(
+      geometry, history.cbegin(), part, d, d_old, v, dt, r_ext, r, &K);
+    double error = 0.0, scale = 0.0;
+    for (unsigned int j = 0; j < n; ++j)
+      {
+        const double h =
+          cell.fe.system_to_component_index(j).first == 2 ? 1e-4 : 1e-9;
+        Vector<double> d_plus = d, d_minus = d;
+        d_plus[j] += h;
+        d_minus[j] -= h;
+        element.assemble(geometry,
+                         history.cbegin(),
+                         part,
+                         d_plus,
+                         d_old,
+                         v,
+                         dt,
+                         r_ext,
+                         r_plus,
+                         nullptr);
+        element.assemble(geometry,
+                         history.cbegin(),
+                         part,
+                         d_minus,
+                         d_old,
+                         v,
+                         dt,
+                         r_ext,
+                         r_minus,
+                         nullptr);
+        // Each column against its own scale: the blocks differ by orders of
+        // magnitude (MPa mm against W).
+        double column_error = 0.0, column_scale = 0.0;
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            column_error =
+              std::max(column_error,
+                       std::abs(K(i, j) - (r_plus[i] - r_minus[i]) / (2 * h)));
+            column_scale = std::max(column_scale, std::abs(K(i, j)));
+          }
+        error = std::max(error, column_error / column_scale);
+        scale = std::max(scale, column_scale);
+      }
+    std::cout << name << ": tangent matches finite differences to 1e-5: "
+              << (error < 1e-5 ? "yes" : "NO") << std::endl;
+  }
+} // namespace
+
+int
+main()
+{
+  ThermoMechanicalSettings settings;
+  settings.inertia       = true;
+  settings.body_force[1] = -9.81e-3;
+  const ThermoMechanicalElement element(settings);
+  const Cell                    cell;
+  const PartState               plate{PartState::InitialPhase::solid, 25.0};
+  const PartState               stream{PartState::InitialPhase::melt, 1738.0};
+
+  std::vector<ThermoMechanicalHistory> history(3);
+  for (unsigned int q = 0; q < 3; ++q)
+    {
+      Tensor<2, 3> &F_n = history[q].F_history;
+      F_n[0][0] = 1.02 + 0.01 * q, F_n[0][1] = 0.05, F_n[1][0] = -0.01,
+      F_n[1][1] = 0.97;
+      auto &C_v = history[q].viscous_deformation;
+      C_v[0][0] = 1.1;
+      C_v[1][1] = 0.95;
+      C_v[0][1] = 0.04 * q;
+      C_v[2][2] = 1.0 / (C_v[0][0] * C_v[1][1] - C_v[0][1] * C_v[0][1]);
+    }
+  check_tangent("solid plate cell at 900 C",
+                element,
+                cell,
+                plate,
+                history,
+                {{880.0, 905.0, 930.0}},
+                {{870.0, 900.0, 915.0}});
+  check_tangent("stream cell in the melt range",
+                element,
+                cell,
+                stream,
+                history,
+                {{1380.0, 1405.0, 1440.0}},
+                {{1395.0, 1420.0, 1450.0}});
+
+  // Free thermal expansion of a plate cell at 800 C: no nodal forces
+  // (quasi-static, no gravity).
+  {
+    ThermoMechanicalSettings quiet;
+    quiet.inertia = false;
+    const ThermoMechanicalElement static_element(quiet);
+    const auto                    geometry = cell.table.cell(0);
+    const unsigned int            n        = cell.fe.n_dofs_per_cell();
+    const double                  theta    = 800.0;
+    const double                  stretch =
+      std::exp(quiet.material.solid.thermal_expansion * (theta - 25.0) / 3.0);
+    std::vector<ThermoMechanicalHistory> expanded(3);
+    for (auto &h : expanded)
+      h.F_history[2][2] = stretch;
+    Vector<double> d(n), d_old(n), v(n), r(n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const auto [c, node] = cell.fe.system_to_component_index(i);
+        d[i] =
+          c == 2 ? theta : (stretch - 1.0) * cell.tria.get_vertices()[node][c];
+        d_old[i] = c == 2 ? theta : 0.0;
+      }
+    static_element.assemble(
+      geometry, expanded.cbegin(), plate, d, d_old, v, 1.0, 0.0, r, nullptr);
+    double force = 0.0;
+    for (unsigned int i = 0; i < n; ++i)
+      if (cell.fe.system_to_component_index(i).first < 2)
+        force = std::max(force, std::abs(r[i]));
+    // Against the nodal force of a 1e-9 strain: E * 1e-9 * area.
+    std::cout << "free thermal expansion at 800 C: nodal forces below those "
+                 "of a strain of 1e-9: "
+              << (force < 195e3 * 1e-9 * 3e-4 ? "yes" : "NO") << std::endl;
+
+    // Adiabatic heating: uniform theta_n = 500 C, r_ext = 50 W/mm^3.
+    const double r_ext = 50.0, dt = 0.01, theta_n = 500.0;
+    const auto   c0 = static_element.law()
+                      .caloric_response(theta_n, theta_n, dt, plate)
+                      .heat_capacity;
+    // c_0 is constant in the solid far from the melt range.
+    const std::vector<ThermoMechanicalHistory> fresh(3);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const unsigned int c = cell.fe.system_to_component_index(i).first;
+        d[i]                 = c == 2 ? theta_n + r_ext * dt / c0 : 0.0;
+        d_old[i]             = c == 2 ? theta_n : 0.0;
+      }
+    static_element.assemble(
+      geometry, fresh.cbegin(), plate, d, d_old, v, dt, r_ext, r, nullptr);
+    double heat = 0.0;
+    for (unsigned int i = 0; i < n; ++i)
+      if (cell.fe.system_to_component_index(i).first == 2)
+        heat = std::max(heat, std::abs(r[i]));
+    std::cout << "adiabatic heating by r_ext: thermal residual below 1e-9 of "
+                 "r_ext times the cell volume: "
+              << (heat < 1e-9 * r_ext * 3.6e-4 ? "yes" : "NO") << std::endl;
+  }
+}
