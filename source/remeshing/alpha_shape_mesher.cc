@@ -155,6 +155,22 @@ namespace surfin
     }
 
 
+    bool
+    passes_alpha_test(const std::vector<Point2>         &X,
+                      const std::array<unsigned int, 3> &cell,
+                      const AlphaShapeParameters        &parameters,
+                      const std::vector<double>         &d_avg)
+    {
+      // l_char: the constant one, or l_char^loc of (2.55).
+      const double l_char =
+        parameters.length_mode == CharacteristicLength::local
+          ? (d_avg[cell[0]] + d_avg[cell[1]] + d_avg[cell[2]]) / 3.
+          : parameters.l_char;
+      return circumradius(X[cell[0]], X[cell[1]], X[cell[2]]) <=
+             parameters.alpha * l_char;
+    }
+
+
     Mesh
     generate_alpha_shape_mesh(
       const std::vector<Point2>                      &X,
@@ -175,7 +191,23 @@ namespace surfin
           Assert(parameters.l_char > 0.,
                  dealii::ExcMessage("l_char must be > 0."));
         }
+      Mesh mesh;
+      for (const auto &cell :
+           constrained_delaunay_cells(X, constrained_edges, region))
+        if (passes_alpha_test(X, cell, parameters, d_avg))
+          mesh.cells.push_back(cell);
+      canonicalize(mesh, X);
+      extract_boundary(mesh);
+      return mesh;
+    }
 
+
+    std::vector<std::array<unsigned int, 3>>
+    constrained_delaunay_cells(
+      const std::vector<Point2>                      &X,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges,
+      const MeshRegion                                region)
+    {
       std::vector<std::pair<Kernel::Point_2, unsigned int>> points;
       points.reserve(X.size());
       for (unsigned int i = 0; i < X.size(); ++i)
@@ -238,14 +270,6 @@ namespace surfin
               cdt.insert_constraint(vertex[constrained_edges[e][0]],
                                     vertex[constrained_edges[e][1]]);
         }
-
-      // l_char of the alpha test: the constant one, or l_char^loc of (2.55).
-      const auto characteristic_length =
-        [&](const std::array<unsigned int, 3> &cell) {
-          if (parameters.length_mode == CharacteristicLength::local)
-            return (d_avg[cell[0]] + d_avg[cell[1]] + d_avg[cell[2]]) / 3.;
-          return parameters.l_char;
-        };
 
       // With a previous boundary, the faces it encloses: those around which
       // it winds at least once (its loops are oriented with the body on
@@ -320,23 +344,13 @@ namespace surfin
                                          X[face->vertex(2)->info()]) /
                                           3.);
 
-      // The alpha test (2.53), written as the condition to keep T.
-      Mesh mesh;
+      std::vector<std::array<unsigned int, 3>> cells;
       for (const auto face : cdt.finite_face_handles())
-        {
-          const std::array<unsigned int, 3> cell = {{face->vertex(0)->info(),
-                                                     face->vertex(1)->info(),
-                                                     face->vertex(2)->info()}};
-          if (enclosed_only && face->info() < 1)
-            continue;
-          if (circumradius(X[cell[0]], X[cell[1]], X[cell[2]]) <=
-              parameters.alpha * characteristic_length(cell))
-            mesh.cells.push_back(cell);
-        }
-
-      canonicalize(mesh, X);
-      extract_boundary(mesh);
-      return mesh;
+        if (!enclosed_only || face->info() >= 1)
+          cells.push_back({{face->vertex(0)->info(),
+                            face->vertex(1)->info(),
+                            face->vertex(2)->info()}});
+      return cells;
     }
 
 

@@ -84,6 +84,27 @@ namespace surfin
       const MeshRegion region = MeshRegion::convex_hull);
 
     /**
+     * The candidate triangles of generate_alpha_shape_mesh() before the
+     * alpha test: the constrained Delaunay triangulation of @p X with the
+     * segments @p constrained_edges, restricted to @p region as described
+     * there (in CGAL's order, not canonical). For meshers with their own
+     * acceptance rule per triangle (the connection zone of two bodies).
+     */
+    std::vector<std::array<unsigned int, 3>>
+    constrained_delaunay_cells(
+      const std::vector<Point2>                      &X,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges,
+      const MeshRegion region = MeshRegion::convex_hull);
+
+    /// Whether the triangle @p cell of the points @p X passes the alpha
+    /// test (2.53) with @p parameters (and @p d_avg in local mode).
+    bool
+    passes_alpha_test(const std::vector<Point2>         &X,
+                      const std::array<unsigned int, 3> &cell,
+                      const AlphaShapeParameters        &parameters,
+                      const std::vector<double>         &d_avg);
+
+    /**
      * Boundary id of an edge from the tags of its end points: 1 + the index
      * of the lowest tag bit both points share, or 0 if they share none.
      */
