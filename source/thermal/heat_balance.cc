@@ -1,5 +1,8 @@
 #include <surfin/thermal/heat_balance.h>
 
+#include <array>
+#include <cmath>
+
 namespace surfin
 {
   namespace thermal
@@ -87,6 +90,57 @@ namespace surfin
     }
 
 
+    void
+    add_surface_heat_loss_point(
+      const dealii::ArrayView<const unsigned int> &dofs,
+      const dealii::ArrayView<const double>       &N,
+      const double                                 theta,
+      const SurfaceHeatLoss                       &loss,
+      const double                                 dA,
+      dealii::Vector<double>                      &residual,
+      dealii::FullMatrix<double>                  *tangent)
+    {
+      const double flux       = loss.flux(theta);
+      const double derivative = loss.flux_derivative(theta);
+      for (unsigned int a = 0; a < dofs.size(); ++a)
+        {
+          residual[dofs[a]] -= N[a] * flux * dA;
+          if (tangent)
+            for (unsigned int b = 0; b < dofs.size(); ++b)
+              (*tangent)(dofs[a], dofs[b]) -= N[a] * derivative * N[b] * dA;
+        }
+    }
+
+
+    void
+    surface_heat_loss_edge(const dealii::Point<2>     &x_a,
+                           const dealii::Point<2>     &x_b,
+                           const double                theta_a,
+                           const double                theta_b,
+                           const SurfaceHeatLoss      &loss,
+                           dealii::Vector<double>     &residual,
+                           dealii::FullMatrix<double> *tangent)
+    {
+      residual.reinit(2);
+      if (tangent)
+        tangent->reinit(2, 2);
+      const double                      length = x_a.distance(x_b);
+      const std::array<unsigned int, 2> dofs   = {{0, 1}};
+      for (const double s :
+           {0.5 - 0.5 / std::sqrt(3.0), 0.5 + 0.5 / std::sqrt(3.0)})
+        {
+          const std::array<double, 2> N = {{1.0 - s, s}};
+          add_surface_heat_loss_point(dofs,
+                                      N,
+                                      N[0] * theta_a + N[1] * theta_b,
+                                      loss,
+                                      0.5 * length,
+                                      residual,
+                                      tangent);
+        }
+    }
+
+
     template <int dim>
     void
     surface_heat_loss_face(const dealii::FEFaceValues<dim> &fe_face_values,
@@ -99,23 +153,20 @@ namespace surfin
       residual.reinit(n);
       if (tangent)
         tangent->reinit(n, n);
+      std::vector<unsigned int> dofs(n);
+      std::vector<double>       N(n);
+      for (unsigned int i = 0; i < n; ++i)
+        dofs[i] = i;
       for (const unsigned int q : fe_face_values.quadrature_point_indices())
         {
           double theta_q = 0.0;
           for (unsigned int i = 0; i < n; ++i)
-            theta_q += theta[i] * fe_face_values.shape_value(i, q);
-          const double flux       = loss.flux(theta_q);
-          const double derivative = loss.flux_derivative(theta_q);
-          const double JxW        = fe_face_values.JxW(q);
-          for (unsigned int i = 0; i < n; ++i)
             {
-              const double N_i = fe_face_values.shape_value(i, q);
-              residual[i] -= N_i * flux * JxW;
-              if (tangent)
-                for (unsigned int j = 0; j < n; ++j)
-                  (*tangent)(i, j) -=
-                    N_i * derivative * fe_face_values.shape_value(j, q) * JxW;
+              N[i] = fe_face_values.shape_value(i, q);
+              theta_q += theta[i] * N[i];
             }
+          add_surface_heat_loss_point(
+            dofs, N, theta_q, loss, fe_face_values.JxW(q), residual, tangent);
         }
     }
 

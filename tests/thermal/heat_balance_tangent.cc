@@ -2,7 +2,9 @@
 // transformation heat source of the phase-mixture law, all depending on
 // theta) and of the convection-radiation boundary face against central
 // finite differences of their residuals, on a triangle whose nodes lie in
-// the solid, in the melt range and in the melt. Bad surface coefficients
+// the solid, in the melt range and in the melt. The straight-edge form of
+// the surface term (for the alpha-shape boundary of a PFEM step) equals
+// the face term on the same edge. Bad surface coefficients
 // give an InputError naming the parameter.
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -14,6 +16,7 @@
 #include <surfin/base/input_error.h>
 #include <surfin/thermal/heat_balance.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 
@@ -101,6 +104,40 @@ main()
           surfin::thermal::surface_heat_loss_face(face_values, t, loss, r, K);
         });
 
+  {
+    // Face 0 of the triangle joins vertices 0 and 1.
+    Vector<double>     r_face(3), r_edge(2);
+    FullMatrix<double> K_edge(2, 2);
+    surfin::thermal::surface_heat_loss_face(
+      face_values, theta, loss, r_face, nullptr);
+    surfin::thermal::surface_heat_loss_edge(
+      vertices[0], vertices[1], theta[0], theta[1], loss, r_edge, &K_edge);
+    const double difference = std::max(std::abs(r_face[0] - r_edge[0]),
+                                       std::abs(r_face[1] - r_edge[1]));
+    std::cout << "edge term equals the face term: "
+              << (difference <= 1e-14 * r_edge.linfty_norm() ? "yes" : "NO")
+              << std::endl;
+    const double   h = 1e-4;
+    Vector<double> r_plus(2), r_minus(2);
+    double         error = 0.0;
+    for (unsigned int j = 0; j < 2; ++j)
+      {
+        std::array<double, 2> plus = {{theta[0], theta[1]}}, minus = plus;
+        plus[j] += h;
+        minus[j] -= h;
+        surfin::thermal::surface_heat_loss_edge(
+          vertices[0], vertices[1], plus[0], plus[1], loss, r_plus, nullptr);
+        surfin::thermal::surface_heat_loss_edge(
+          vertices[0], vertices[1], minus[0], minus[1], loss, r_minus, nullptr);
+        for (unsigned int i = 0; i < 2; ++i)
+          error = std::max(error,
+                           std::abs(K_edge(i, j) -
+                                    (r_plus[i] - r_minus[i]) / (2 * h)) /
+                             std::abs(K_edge(i, i)));
+      }
+    std::cout << "edge tangent matches finite differences to 1e-6: "
+              << (error < 1e-6 ? "yes" : "NO") << std::endl;
+  }
   for (const auto &[name, value] :
        {std::pair<std::string, std::string>{"emissivity", "1.5"},
         {"heat transfer coefficient", "-1e-6"}})

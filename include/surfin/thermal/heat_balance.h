@@ -76,6 +76,38 @@ namespace surfin
                       dealii::FullMatrix<double>  *tangent);
 
     /**
+     * What one surface quadrature point adds to the surface term of (2.14),
+     * (2.18), (2.30): r_C -= N_C Q_sur(theta) dA and its derivative, for
+     * the temperature nodes with values @p N whose unknowns are @p dofs in
+     * @p residual and @p tangent (which may be null).
+     */
+    void
+    add_surface_heat_loss_point(
+      const dealii::ArrayView<const unsigned int> &dofs,
+      const dealii::ArrayView<const double>       &N,
+      const double                                 theta,
+      const SurfaceHeatLoss                       &loss,
+      const double                                 dA,
+      dealii::Vector<double>                      &residual,
+      dealii::FullMatrix<double>                  *tangent);
+
+    /**
+     * The surface term on the straight edge @p x_a - @p x_b of a linear
+     * triangle (TRI3) with the nodal temperatures @p theta_a, @p theta_b:
+     * two-point Gauss on the edge in its present position, the spatial
+     * form of the surface flux on B_n (5.45). Residual and tangent (if not
+     * null) are overwritten; entry 0 belongs to a, 1 to b.
+     */
+    void
+    surface_heat_loss_edge(const dealii::Point<2>     &x_a,
+                           const dealii::Point<2>     &x_b,
+                           const double                theta_a,
+                           const double                theta_b,
+                           const SurfaceHeatLoss      &loss,
+                           dealii::Vector<double>     &residual,
+                           dealii::FullMatrix<double> *tangent);
+
+    /**
      * The surface term of (2.14), (2.18), (2.30) on one boundary face:
      *   r_C = -int N_C Q_sur(theta) dA
      * for the convection and radiation of @p loss, and its derivative. The
