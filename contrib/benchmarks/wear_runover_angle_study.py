@@ -5,7 +5,7 @@ The first passover of parameter_files/wear_runover/sinusoid_45deg_3d.prm at
 the sliding angles 0, 22.5, 45, 67.5 and 90 deg, with the top of the sheet
 free in z (the issue's condition, which makes the net lateral force vanish)
 and fixed in z (the top takes a lateral reaction). Reports mu_x, mu_z,
-alpha_res and the cost (Release, one core) and writes
+alpha_res and the cost (Release, the assembly threaded on all cores) and writes
 doc/benchmarks/wear_runover_angle_study.{md,png}. The element size is a
 parameter: the thesis' l_e = 10 um takes hours per 3d passover with the
 present solver (see doc/wear_runover.md), so the default is a coarse 25 um.
@@ -75,7 +75,7 @@ def main():
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
     ax_cost.set_xlabel("sliding angle [deg]")
-    ax_cost.set_ylabel("wall time of the passover [s] (one core, Release)")
+    ax_cost.set_ylabel("wall time of the passover [s] (Release, threaded assembly)")
     ax_cost.grid(True, alpha=0.3)
     ax_cost.legend(fontsize=8)
     fig.tight_layout()
@@ -85,7 +85,7 @@ def main():
         f.write("# Sinusoid runover in 3d: effective friction against the sliding angle\n\n")
         f.write("Written by `contrib/benchmarks/wear_runover_angle_study.py`: the first passover of "
                 f"`parameter_files/wear_runover/sinusoid_45deg_3d.prm` at l_e = {1000 * h:.0f} um "
-                "(Release, one core); mu averaged over the drag from 1 to 2 lambda.\n\n")
+                "(Release, the assembly threaded on all cores); mu averaged over the drag from 1 to 2 lambda.\n\n")
         f.write("| angle [deg] | top in z | cells | mu_x | mu_z | alpha_res [deg] | increments | Newton | "
                 "cut-backs | wall time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n")
         for top in TOP_CONDITIONS:

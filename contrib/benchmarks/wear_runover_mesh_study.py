@@ -5,8 +5,8 @@ The first passover of parameter_files/wear_runover/sinusoid_0deg_2d.prm (2d,
 rigid tool, t_ext = 250 MPa) for the element sizes of the thesis' mesh study,
 l_e = 13, 10 and 7 um, and at l_e = 10 um for three drag increments. Reports
 mu_x of the passover (averaged over the drag from 1 to 2 lambda), the wall
-time, Newton iterations and cut-backs, one case at a time (Release, one
-core), and writes doc/benchmarks/wear_runover_mesh_study.{md,png}. The
+time, Newton iterations and cut-backs, one case at a time (Release; the
+assembly runs on all cores), and writes doc/benchmarks/wear_runover_mesh_study.{md,png}. The
 thesis' values are withheld, so the chart shows how mu_x moves with l_e and
 with the increment, not an error against a reference.
 
@@ -63,7 +63,7 @@ def main():
         for t, mu, (h, d) in points:
             ax.annotate(f"{1000 * h:.0f} um, {d}", (t, mu), textcoords="offset points", xytext=(4, 4), fontsize=8)
     ax.set_xscale("log")
-    ax.set_xlabel("wall time of the passover [s] (one core, Release)")
+    ax.set_xlabel("wall time of the passover [s] (Release, threaded assembly on 2 cores)")
     ax.set_ylabel("mu_x of the first passover")
     ax.set_title("0 deg sinusoid, t_ext = 250 MPa, rigid tool, 2d")
     ax.grid(True, which="both", alpha=0.3)
@@ -74,7 +74,7 @@ def main():
     with open(os.path.join(out, "wear_runover_mesh_study.md"), "w") as f:
         f.write("# 0 deg sinusoid runover: mu_x against cost\n\n")
         f.write("Written by `contrib/benchmarks/wear_runover_mesh_study.py`: the first passover of "
-                "`parameter_files/wear_runover/sinusoid_0deg_2d.prm` (Release, one core).\n\n")
+                "`parameter_files/wear_runover/sinusoid_0deg_2d.prm` (Release, the assembly threaded on the 2 cores of the machine).\n\n")
         f.write("| l_e [um] | drag increment [l_e] | cells | mu_x | increments | Newton | cut-backs | "
                 "wall time [s] |\n|---|---|---|---|---|---|---|---|\n")
         for h, d in cases:

@@ -1,4 +1,5 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -19,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <functional>
 #include <iomanip>
@@ -318,51 +320,114 @@ namespace surfin
       dealii::TimerOutput::Scope timer(computing_timer, "assembly");
       const dealii::QGauss<dim>  quadrature(2);
       const dealii::QGauss<dim>  center(1);
-      dealii::FEValues<dim>      fe_values(
-        fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
-      dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
-      const unsigned int    n_dofs = fe.n_dofs_per_cell();
-      const unsigned int    n_q    = quadrature.size();
-
-      solid::FBarCellGradients<dim>                gradients;
-      std::vector<dealii::types::global_dof_index> dofs(n_dofs);
-      dealii::Vector<double>               u_cell(n_dofs), r_cell(n_dofs);
-      dealii::FullMatrix<double>           K_cell(n_dofs, n_dofs);
-      std::vector<materials::PlasticState> old(n_q), updated(n_q);
+      const unsigned int         n_dofs = fe.n_dofs_per_cell();
+      const unsigned int         n_q    = quadrature.size();
 
       if (with_matrix)
         system_matrix = 0;
       rhs.reinit(dof_handler.n_dofs());
       dealii::Vector<double> full_residual(dof_handler.n_dofs());
 
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      // The cells in parallel (the element and the material are const and
+      // keep no state); their contributions are added one cell after the
+      // other in the order of the cells, so the sums are those of a serial
+      // loop, bit for bit. A failure in a cell (return map, det F <= 0) is
+      // rethrown after the loop.
+      struct Scratch
+      {
+        Scratch(const dealii::FiniteElement<dim> &fe,
+                const dealii::Quadrature<dim>    &quadrature,
+                const dealii::Quadrature<dim>    &center)
+            : fe_values(fe,
+                        quadrature,
+                        dealii::update_gradients | dealii::update_JxW_values)
+            , center_values(fe, center, dealii::update_gradients)
+            , u_cell(fe.n_dofs_per_cell())
+            , old(quadrature.size())
+            , updated(quadrature.size())
         {
-          fe_values.reinit(cell);
-          center_values.reinit(cell);
-          gradients.fill(fe_values, center_values);
-          cell->get_dof_indices(dofs);
+        }
+        Scratch(const Scratch &other)
+            : Scratch(other.fe_values.get_fe(),
+                      other.fe_values.get_quadrature(),
+                      other.center_values.get_quadrature())
+        {
+        }
+        dealii::FEValues<dim>                fe_values, center_values;
+        solid::FBarCellGradients<dim>        gradients;
+        dealii::Vector<double>               u_cell;
+        std::vector<materials::PlasticState> old, updated;
+      };
+      struct Copy
+      {
+        std::vector<dealii::types::global_dof_index> dofs;
+        dealii::Vector<double>                       r_cell;
+        dealii::FullMatrix<double>                   K_cell;
+        std::exception_ptr                           failure;
+      };
+      std::exception_ptr failure;
+      dealii::WorkStream::run(
+        dof_handler.begin_active(),
+        dof_handler.end(),
+        [&](const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+            Scratch &scratch,
+            Copy    &copy) {
+          copy.failure = nullptr;
+          copy.dofs.resize(n_dofs);
+          copy.r_cell.reinit(n_dofs);
+          if (with_matrix)
+            copy.K_cell.reinit(n_dofs, n_dofs);
+          try
+            {
+              scratch.fe_values.reinit(cell);
+              scratch.center_values.reinit(cell);
+              scratch.gradients.fill(scratch.fe_values, scratch.center_values);
+              cell->get_dof_indices(copy.dofs);
+              for (unsigned int i = 0; i < n_dofs; ++i)
+                scratch.u_cell[i] = trial.solution[copy.dofs[i]];
+              const unsigned int first = cell->active_cell_index() * n_q;
+              for (unsigned int q = 0; q < n_q; ++q)
+                scratch.old[q] = accepted.plastic[first + q];
+              element->cell_system(scratch.gradients,
+                                   scratch.u_cell,
+                                   scratch.old,
+                                   scratch.updated,
+                                   copy.r_cell,
+                                   with_matrix ? &copy.K_cell : nullptr);
+              for (unsigned int q = 0; q < n_q; ++q)
+                updated_plastic[first + q] = scratch.updated[q];
+            }
+          catch (...)
+            {
+              copy.failure = std::current_exception();
+            }
+        },
+        [&](const Copy &copy) {
+          if (copy.failure)
+            {
+              if (!failure)
+                failure = copy.failure;
+              return;
+            }
+          if (failure)
+            return;
           for (unsigned int i = 0; i < n_dofs; ++i)
-            u_cell[i] = trial.solution[dofs[i]];
-          const unsigned int first = cell->active_cell_index() * n_q;
-          for (unsigned int q = 0; q < n_q; ++q)
-            old[q] = accepted.plastic[first + q];
-          element->cell_system(gradients,
-                               u_cell,
-                               old,
-                               updated,
-                               r_cell,
-                               with_matrix ? &K_cell : nullptr);
-          for (unsigned int q = 0; q < n_q; ++q)
-            updated_plastic[first + q] = updated[q];
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            full_residual[dofs[i]] += r_cell[i];
+            full_residual[copy.dofs[i]] += copy.r_cell[i];
           if (with_matrix)
             newton_constraints->distribute_local_to_global(
-              K_cell, r_cell, dofs, system_matrix, rhs);
+              copy.K_cell, copy.r_cell, copy.dofs, system_matrix, rhs);
           else
-            newton_constraints->distribute_local_to_global(r_cell, dofs, rhs);
-        }
+            newton_constraints->distribute_local_to_global(copy.r_cell,
+                                                           copy.dofs,
+                                                           rhs);
+        },
+        Scratch(fe, quadrature, center),
+        Copy());
+      if (failure)
+        std::rethrow_exception(failure);
 
+      dealii::Vector<double>     r_cell;
+      dealii::FullMatrix<double> K_cell;
       contact_force      = 0;
       unsigned int point = 0;
       for (const auto &face : contact_faces)
@@ -641,10 +706,9 @@ namespace surfin
                   if (it == parameters.max_newton_iterations)
                     break;
                   {
-                    dealii::TimerOutput::Scope  timer(computing_timer, "solve");
-                    dealii::SparseDirectUMFPACK direct;
-                    direct.initialize(system_matrix);
-                    direct.vmult(update, rhs);
+                    dealii::TimerOutput::Scope timer(computing_timer, "solve");
+                    tangent_lu.factorize(system_matrix);
+                    tangent_lu.vmult(update, rhs);
                   }
                   update *= -1.0;
                   newton_constraints->distribute(update);

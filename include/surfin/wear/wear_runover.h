@@ -13,6 +13,7 @@
 #include <surfin/materials/friction_law.h>
 #include <surfin/materials/solid_material.h>
 #include <surfin/solid/fbar_element.h>
+#include <surfin/solid/sparse_lu.h>
 #include <surfin/wear/elastic_tool.h>
 #include <surfin/wear/rigid_surface_contact.h>
 #include <surfin/wear/tool_surface.h>
@@ -252,8 +253,11 @@ namespace surfin
         std::vector<materials::PlasticState>  plastic;
         std::vector<ContactPointHistory<dim>> contact;
       };
-      SheetState                             accepted, trial;
-      std::vector<materials::PlasticState>   updated_plastic;
+      SheetState                           accepted, trial;
+      std::vector<materials::PlasticState> updated_plastic;
+      /// LU factors of the Newton tangent; the symbolic analysis is kept
+      /// while the sparsity pattern is (the whole passover).
+      solid::SparseLU                        tangent_lu;
       std::vector<ContactPointResponse<dim>> responses;
 
       /// Forces of the last assembly: the contact force on the sheet and
