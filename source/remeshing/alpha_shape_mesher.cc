@@ -159,7 +159,8 @@ namespace surfin
     passes_alpha_test(const std::vector<Point2>         &X,
                       const std::array<unsigned int, 3> &cell,
                       const AlphaShapeParameters        &parameters,
-                      const std::vector<double>         &d_avg)
+                      const std::vector<double>         &d_avg,
+                      const double                       alpha_scale)
     {
       // l_char: the constant one, or l_char^loc of (2.55).
       const double l_char =
@@ -167,7 +168,7 @@ namespace surfin
           ? (d_avg[cell[0]] + d_avg[cell[1]] + d_avg[cell[2]]) / 3.
           : parameters.l_char;
       return circumradius(X[cell[0]], X[cell[1]], X[cell[2]]) <=
-             parameters.alpha * l_char;
+             alpha_scale * parameters.alpha * l_char;
     }
 
 
@@ -177,7 +178,9 @@ namespace surfin
       const std::vector<std::array<unsigned int, 2>> &constrained_edges,
       const AlphaShapeParameters                     &parameters,
       const std::vector<double>                      &d_avg,
-      const MeshRegion                                region)
+      const MeshRegion                                region,
+      const std::function<double(const std::array<unsigned int, 3> &)>
+        &alpha_scale)
     {
       Assert(parameters.alpha > 0., dealii::ExcMessage("alpha must be > 0."));
       // Braces: the assertion macros are blocks, not statements.
@@ -194,7 +197,11 @@ namespace surfin
       Mesh mesh;
       for (const auto &cell :
            constrained_delaunay_cells(X, constrained_edges, region))
-        if (passes_alpha_test(X, cell, parameters, d_avg))
+        if (passes_alpha_test(X,
+                              cell,
+                              parameters,
+                              d_avg,
+                              alpha_scale ? alpha_scale(cell) : 1.0))
           mesh.cells.push_back(cell);
       canonicalize(mesh, X);
       extract_boundary(mesh);

@@ -5,6 +5,8 @@
 
 #include <surfin/remeshing/point_cloud.h>
 
+#include <functional>
+
 namespace surfin
 {
   namespace remeshing
@@ -66,6 +68,9 @@ namespace surfin
      * winding number taken at each triangle's centroid), the overlap
      * becomes material: the hole closes.
      *
+     * @p alpha_scale, if given, scales alpha per triangle (the material
+     * separation of section 4.3.3).
+     *
      * @p d_avg is only used in local mode, where it needs one entry per
      * point (points new since the previous mesh need a value too: with
      * d_avg = 0 they shrink l_char of their triangles); in constant mode it
@@ -81,7 +86,9 @@ namespace surfin
       const std::vector<std::array<unsigned int, 2>> &constrained_edges,
       const AlphaShapeParameters                     &parameters,
       const std::vector<double>                      &d_avg,
-      const MeshRegion region = MeshRegion::convex_hull);
+      const MeshRegion region = MeshRegion::convex_hull,
+      const std::function<double(const std::array<unsigned int, 3> &)>
+        &alpha_scale = {});
 
     /**
      * The candidate triangles of generate_alpha_shape_mesh() before the
@@ -97,12 +104,14 @@ namespace surfin
       const MeshRegion region = MeshRegion::convex_hull);
 
     /// Whether the triangle @p cell of the points @p X passes the alpha
-    /// test (2.53) with @p parameters (and @p d_avg in local mode).
+    /// test (2.53) with @p parameters (and @p d_avg in local mode), alpha
+    /// scaled by @p alpha_scale.
     bool
     passes_alpha_test(const std::vector<Point2>         &X,
                       const std::array<unsigned int, 3> &cell,
                       const AlphaShapeParameters        &parameters,
-                      const std::vector<double>         &d_avg);
+                      const std::vector<double>         &d_avg,
+                      const double                       alpha_scale = 1.0);
 
     /**
      * Boundary id of an edge from the tags of its end points: 1 + the index
