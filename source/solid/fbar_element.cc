@@ -72,11 +72,13 @@ namespace surfin
       const unsigned int n_dofs = fe.n_dofs_per_cell();
       const unsigned int n_q    = values.n_quadrature_points;
       grad_phi.resize(n_q, std::vector<dealii::Tensor<2, dim>>(n_dofs));
+      component.resize(n_dofs);
       grad_phi_center.resize(n_dofs);
       JxW.resize(n_q);
       for (unsigned int i = 0; i < n_dofs; ++i)
         {
           const unsigned int c = fe.system_to_component_index(i).first;
+          component[i]         = c;
           for (unsigned int q = 0; q < n_q; ++q)
             {
               grad_phi[q][i]    = 0;
@@ -125,9 +127,14 @@ namespace surfin
         tangent->reinit(n_dofs, n_dofs);
       updated.resize(old.size());
 
-      std::vector<dealii::Tensor<2, dim>> dF_bar(n_dofs), A_dF_bar(n_dofs),
-        F_inv_G(n_dofs), F0_inv_G0(n_dofs);
-      std::vector<double> g(n_dofs), P_G(n_dofs);
+      std::vector<dealii::Tensor<2, dim>> dF_bar(n_dofs), A_dF_bar(n_dofs);
+      std::vector<double>                 g(n_dofs), P_G(n_dofs), M, M0;
+      const auto                         &component = gradients.component;
+      if (tangent)
+        {
+          M.resize(n_dofs * n_dofs);
+          M0.resize(n_dofs * n_dofs);
+        }
 
       for (unsigned int q = 0; q < gradients.JxW.size(); ++q)
         {
@@ -148,10 +155,17 @@ namespace surfin
             {
               const dealii::Tensor<2, dim> &G  = gradients.grad_phi[q][i];
               const dealii::Tensor<2, dim> &G0 = gradients.grad_phi_center[i];
-              F_inv_G[i]                       = point.F_inv * G;
-              F0_inv_G0[i]                     = point.F0_inv * G0;
-              // g_i = alpha (F0^{-T} : G0_i - F^{-T} : G_i): d(ln beta)/du_i.
-              g[i]      = alpha * (trace(F0_inv_G0[i]) - trace(F_inv_G[i]));
+              // g_i = alpha (F0^{-T} : G0_i - F^{-T} : G_i): d(ln beta)/du_i;
+              // G_i = e_c (x) n_i, so F^{-T} : G_i = n_i . (column c of
+              // F^-1).
+              const unsigned int c       = component[i];
+              double             trace_F = 0.0, trace_F0 = 0.0;
+              for (unsigned int b = 0; b < dim; ++b)
+                {
+                  trace_F += point.F_inv[b][c] * G[c][b];
+                  trace_F0 += point.F0_inv[b][c] * G0[c][b];
+                }
+              g[i]      = alpha * (trace_F0 - trace_F);
               dF_bar[i] = point.beta * (G + point.F * g[i]);
               P_G[i]    = scalar_product(P, G);
               residual[i] += scalar_product(P, dF_bar[i]) * JxW;
@@ -169,15 +183,34 @@ namespace surfin
                     for (unsigned int d = 0; d < dim; ++d)
                       AdF[a][b] += A3[a][b][c][d] * dF_bar[j][c][d];
             }
+          // With G_i = e_c(i) (x) n_i (one component per dof),
+          // F^-1 G_i = f_c(i) (x) n_i, f_c the column c of F^-1, so that
+          // tr(F^-1 G_j F^-1 G_i) = (n_j . f_c(i)) (n_i . f_c(j)): the
+          // products M_ij = n_j . f_c(i) (and M0_ij at the centre) give
+          // d g_i / du_j = alpha (M_ij M_ji - M0_ij M0_ji).
+          for (unsigned int i = 0; i < n_dofs; ++i)
+            {
+              const unsigned int ci = component[i];
+              for (unsigned int j = 0; j < n_dofs; ++j)
+                {
+                  double m = 0.0, m0 = 0.0;
+                  for (unsigned int b = 0; b < dim; ++b)
+                    {
+                      m += point.F_inv[b][ci] *
+                           gradients.grad_phi[q][j][component[j]][b];
+                      m0 += point.F0_inv[b][ci] *
+                            gradients.grad_phi_center[j][component[j]][b];
+                    }
+                  M[i * n_dofs + j]  = m;
+                  M0[i * n_dofs + j] = m0;
+                }
+            }
           for (unsigned int i = 0; i < n_dofs; ++i)
             for (unsigned int j = 0; j < n_dofs; ++j)
               {
-                // d g_i / du_j = alpha (tr(F^-1 G_j F^-1 G_i)
-                //                       - tr(F0^-1 G0_j F0^-1 G0_i))
                 const double dg_ij =
-                  alpha *
-                  (scalar_product(F_inv_G[j], transpose(F_inv_G[i])) -
-                   scalar_product(F0_inv_G0[j], transpose(F0_inv_G0[i])));
+                  alpha * (M[i * n_dofs + j] * M[j * n_dofs + i] -
+                           M0[i * n_dofs + j] * M0[j * n_dofs + i]);
                 const double geometric =
                   point.beta *
                   (g[j] * (P_G[i] + P_F * g[i]) + g[i] * P_G[j] + P_F * dg_ij);

@@ -15,23 +15,10 @@
 #include <iomanip>
 #include <iostream>
 
+#include "../remeshing/remeshing_test_tools.h"
+
 using namespace surfin;
 
-namespace
-{
-  double
-  area(const std::vector<remeshing::Point2> &X, const remeshing::Mesh &mesh)
-  {
-    double sum = 0;
-    for (const auto &c : mesh.cells)
-      {
-        const auto &a = X[c[0]], &b = X[c[1]], &d = X[c[2]];
-        sum +=
-          0.5 * ((b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]));
-      }
-    return sum;
-  }
-} // namespace
 
 int
 main()
@@ -56,14 +43,14 @@ main()
                                        cloud.X.begin() + n_plate),
     stream(cloud.X.begin() + n_plate, cloud.X.end());
   remeshing::AlphaShapeParameters alpha;
-  alpha.alpha       = 1.4;
-  alpha.length_mode = remeshing::CharacteristicLength::constant;
-  alpha.l_char      = geometry.plate_coarse_seed;
-  const double plate_area =
-    area(plate, remeshing::generate_alpha_shape_mesh(plate, {}, alpha, {}));
-  alpha.l_char = geometry.stream_seed;
-  const double stream_area =
-    area(stream, remeshing::generate_alpha_shape_mesh(stream, {}, alpha, {}));
+  alpha.alpha             = 1.4;
+  alpha.length_mode       = remeshing::CharacteristicLength::constant;
+  alpha.l_char            = geometry.plate_coarse_seed;
+  const double plate_area = remeshing_tests::mesh_area(
+    plate, remeshing::generate_alpha_shape_mesh(plate, {}, alpha, {}));
+  alpha.l_char             = geometry.stream_seed;
+  const double stream_area = remeshing_tests::mesh_area(
+    stream, remeshing::generate_alpha_shape_mesh(stream, {}, alpha, {}));
   const double half_ellipse =
     M_PI * 0.5 * section.width * 0.5 * section.height / 2.0;
   std::cout << std::setprecision(6) << "plate area " << plate_area

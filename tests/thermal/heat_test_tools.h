@@ -19,6 +19,7 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <surfin/materials/phase_mixture.h>
 #include <surfin/thermal/heat_balance.h>
 
 #include <map>
@@ -27,6 +28,19 @@
 namespace heat_test
 {
   using namespace dealii;
+
+  /// The thermal part of @p law for points of @p part (a body at rest).
+  inline surfin::thermal::HeatBalanceMaterial
+  caloric_material(const surfin::materials::PhaseMixture &law,
+                   const surfin::materials::PartState    &part)
+  {
+    return [&law, part](const unsigned int,
+                        const double theta,
+                        const double old_theta,
+                        const double dt) {
+      return law.caloric_response(theta, old_theta, dt, part);
+    };
+  }
 
   class HeatProblem
   {

@@ -45,15 +45,7 @@ main()
                                                            Point<2>(0, 0),
                                                            Point<2>(1, 1));
   heat_test::HeatProblem problem(triangulation,
-                                 [&](const unsigned int,
-                                     const double theta,
-                                     const double old_theta,
-                                     const double dt) {
-                                   return law.caloric_response(theta,
-                                                               old_theta,
-                                                               dt,
-                                                               plate);
-                                 });
+                                 heat_test::caloric_material(law, plate));
   problem.heat_loss[0]       = loss;
   const double theta_initial = 1000.0;
   problem.initialize(theta_initial);

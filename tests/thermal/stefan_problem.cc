@@ -87,15 +87,7 @@ namespace
               x < 1e-9 ? 1 : (x > length - 1e-9 ? 2 : 0));
           }
     heat_test::HeatProblem problem(triangulation,
-                                   [&](const unsigned int,
-                                       const double theta,
-                                       const double old_theta,
-                                       const double dt) {
-                                     return law.caloric_response(theta,
-                                                                 old_theta,
-                                                                 dt,
-                                                                 solid);
-                                   });
+                                   heat_test::caloric_material(law, solid));
     problem.fixed_temperature[1] = theta_wall;
     problem.fixed_temperature[2] = theta_initial;
     problem.initialize(theta_initial);

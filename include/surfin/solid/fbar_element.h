@@ -27,6 +27,9 @@ namespace surfin
       std::vector<std::vector<dealii::Tensor<2, dim>>> grad_phi;
       std::vector<dealii::Tensor<2, dim>>              grad_phi_center;
       std::vector<double>                              JxW;
+      /// The displacement component of each dof: the only non-zero row of
+      /// its gradients.
+      std::vector<unsigned int> component;
 
       /// From the FEValues of a vector-valued Q1 element at the quadrature
       /// points (gradients and JxW) and at the centre (gradients).
