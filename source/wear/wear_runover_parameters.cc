@@ -159,14 +159,10 @@ namespace surfin
 
       prm.enter_subsection("solver");
       prm.declare_entry("max Newton iterations",
-                        "100",
+                        "25",
                         dealii::Patterns::Integer(1),
                         "Newton iterations per Uzawa iteration before the "
-                        "increment is cut back. On a worn tool the contact "
-                        "and friction states switch for many iterations "
-                        "before Newton settles (with 25 the 0 deg 300k-cycle "
-                        "study stopped in passover 5 however small the "
-                        "increment).");
+                        "increment is cut back.");
       prm.declare_entry("force tolerance",
                         "1e-10",
                         dealii::Patterns::Double(),

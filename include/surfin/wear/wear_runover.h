@@ -73,7 +73,7 @@ namespace surfin
       double       grid_spacing_factor = 0.5;
 
       // solver
-      unsigned int max_newton_iterations = 100;
+      unsigned int max_newton_iterations = 25;
       double       force_tolerance       = 1e-10;
       unsigned int max_cutbacks          = 6;
 
