@@ -244,6 +244,26 @@ namespace surfin
           c.zeta_rate;
         return c;
       }
+
+      /// The values and theta-derivatives (derivative direction
+      /// @p theta_direction) of @p c, with the heat source @p heat_source.
+      template <typename Number>
+      CaloricResponse
+      caloric_values(const CaloricPart<Number> &c,
+                     const Number              &heat_source,
+                     const unsigned int         theta_direction)
+      {
+        CaloricResponse r;
+        r.melt_fraction            = c.zeta_mel.val();
+        r.heat_capacity            = c.heat_capacity.val();
+        r.heat_capacity_derivative = c.heat_capacity.dx(theta_direction);
+        r.heat_conductivity        = c.heat_conductivity.val();
+        r.heat_conductivity_derivative =
+          c.heat_conductivity.dx(theta_direction);
+        r.heat_source            = heat_source.val();
+        r.heat_source_derivative = heat_source.dx(theta_direction);
+        return r;
+      }
     } // namespace
 
 
@@ -445,15 +465,7 @@ namespace surfin
       const AD              theta(1, 0, theta_in);
       const CaloricPart<AD> c =
         caloric_part(coefficients, theta, old_temperature, time_step, part);
-      CaloricResponse response;
-      response.melt_fraction                = c.zeta_mel.val();
-      response.heat_capacity                = c.heat_capacity.val();
-      response.heat_capacity_derivative     = c.heat_capacity.dx(0);
-      response.heat_conductivity            = c.heat_conductivity.val();
-      response.heat_conductivity_derivative = c.heat_conductivity.dx(0);
-      response.heat_source                  = c.heat_source.val();
-      response.heat_source_derivative       = c.heat_source.dx(0);
-      return response;
+      return caloric_values(c, c.heat_source, 0);
     }
 
 
@@ -609,8 +621,6 @@ namespace surfin
         phase_stress(F, F_inv, C, J, C_v_old_inv, G_sol, K_sol, J_e_sol);
       const AD &xi_mel = caloric.xi_mel;
       const AD &xi_sol = caloric.xi_sol;
-      const AD &c_0    = caloric.heat_capacity;
-      const AD &k_0    = caloric.heat_conductivity;
 
       // The mechanical part of the heat source D - theta dD/dtheta of
       // (5.37)-(5.38): psi/rho - theta_abs dpsi/dtheta / rho with (5.39).
@@ -627,7 +637,7 @@ namespace surfin
       const AD r_mec = caloric.heat_source + rho_0 * mechanical * zeta_rate;
 
       PhaseMixtureResponse response;
-      response.melt_fraction         = zeta_mel.val();
+      response.thermal               = caloric_values(caloric, r_mec, 9);
       response.solid_volume_fraction = xi_sol.val();
       response.melt_volume_fraction  = xi_mel.val();
       response.density               = rho_0;
@@ -640,14 +650,9 @@ namespace surfin
             for (unsigned int k = 0; k < 3; ++k)
               for (unsigned int l = 0; l < 3; ++l)
                 response.piola_stress_derivative[i][j][k][l] = P.dx(3 * k + l);
-            response.heat_source_derivative[i][j] = r_mec.dx(3 * i + j);
+            response.heat_source_deformation_derivative[i][j] =
+              r_mec.dx(3 * i + j);
           }
-      response.heat_capacity                      = c_0.val();
-      response.heat_capacity_derivative           = c_0.dx(9);
-      response.heat_conductivity                  = k_0.val();
-      response.heat_conductivity_derivative       = k_0.dx(9);
-      response.heat_source                        = r_mec.val();
-      response.heat_source_temperature_derivative = r_mec.dx(9);
       for (unsigned int k = 0; k < 6; ++k)
         response.viscous_deformation[pair[k][0]][pair[k][1]] =
           C_v_mel[pair[k][0]][pair[k][1]].val();

@@ -124,14 +124,8 @@ namespace surfin
             }
 
           // Energy, with the external source added to the law's.
-          materials::CaloricResponse caloric;
-          caloric.melt_fraction                = m.melt_fraction;
-          caloric.heat_capacity                = m.heat_capacity;
-          caloric.heat_capacity_derivative     = m.heat_capacity_derivative;
-          caloric.heat_conductivity            = m.heat_conductivity;
-          caloric.heat_conductivity_derivative = m.heat_conductivity_derivative;
-          caloric.heat_source            = m.heat_source + external_heat_source;
-          caloric.heat_source_derivative = m.heat_source_temperature_derivative;
+          materials::CaloricResponse caloric = m.thermal;
+          caloric.heat_source += external_heat_source;
           for (unsigned int a = 0; a < theta_dofs.size(); ++a)
             {
               N_theta[a] = geometry.shape_value(theta_dofs[a], q);
@@ -185,8 +179,8 @@ namespace surfin
                 const Tensor<1, 2> &Gj = state.G[j];
                 (*tangent)(theta_dofs[a], j) -=
                   N_theta[a] *
-                  (m.heat_source_derivative[k][0] * Gj[0] +
-                   m.heat_source_derivative[k][1] * Gj[1]) *
+                  (m.heat_source_deformation_derivative[k][0] * Gj[0] +
+                   m.heat_source_deformation_derivative[k][1] * Gj[1]) *
                   dV0;
               }
         }

@@ -203,7 +203,7 @@ namespace
                                                     unit_symmetric_tensor<3>(),
                                                     dt,
                                                     stream);
-                released += r.heat_source * dt;
+                released += r.thermal.heat_source * dt;
               }
             std::cout
               << "  "

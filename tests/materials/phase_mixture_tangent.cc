@@ -50,7 +50,7 @@ namespace
   {
     const auto r =
       law.evaluate(s.F, s.theta, s.theta_old, s.C_v_old, s.dt, s.part);
-    double P_scale = 0.0, r_scale = std::abs(r.heat_source);
+    double P_scale = 0.0, r_scale = std::abs(r.thermal.heat_source);
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
         for (unsigned int k = 0; k < 3; ++k)
@@ -59,7 +59,9 @@ namespace
                                std::abs(r.piola_stress_derivative[i][j][k][l]));
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
-        r_scale = std::max(r_scale, std::abs(r.heat_source_derivative[i][j]));
+        r_scale =
+          std::max(r_scale,
+                   std::abs(r.heat_source_deformation_derivative[i][j]));
 
     // Derivatives in F.
     double       error_P_F = 0.0, error_r_F = 0.0;
@@ -85,8 +87,9 @@ namespace
                                         P_scale));
           error_r_F =
             std::max(error_r_F,
-                     relative_error(r.heat_source_derivative[k][l],
-                                    (plus.heat_source - minus.heat_source) /
+                     relative_error(r.heat_source_deformation_derivative[k][l],
+                                    (plus.thermal.heat_source -
+                                     minus.thermal.heat_source) /
                                       (2.0 * h_F),
                                     r_scale));
         }
@@ -123,25 +126,26 @@ namespace
                             (value_plus - value_minus) / (2.0 * h_T),
                             std::max(std::abs(exact), 1e-6 * std::abs(value)));
     };
-    const double error_r_T = scalar_error(r.heat_source_temperature_derivative,
-                                          r.heat_source,
-                                          plus.heat_source,
-                                          minus.heat_source);
-    const double error_c_T = scalar_error(r.heat_capacity_derivative,
-                                          r.heat_capacity,
-                                          plus.heat_capacity,
-                                          minus.heat_capacity);
-    const double error_k_T = scalar_error(r.heat_conductivity_derivative,
-                                          r.heat_conductivity,
-                                          plus.heat_conductivity,
-                                          minus.heat_conductivity);
+    const double error_r_T = scalar_error(r.thermal.heat_source_derivative,
+                                          r.thermal.heat_source,
+                                          plus.thermal.heat_source,
+                                          minus.thermal.heat_source);
+    const double error_c_T = scalar_error(r.thermal.heat_capacity_derivative,
+                                          r.thermal.heat_capacity,
+                                          plus.thermal.heat_capacity,
+                                          minus.thermal.heat_capacity);
+    const double error_k_T =
+      scalar_error(r.thermal.heat_conductivity_derivative,
+                   r.thermal.heat_conductivity,
+                   plus.thermal.heat_conductivity,
+                   minus.thermal.heat_conductivity);
 
     const double worst = std::max(
       {error_P_F, error_r_F, error_P_T, error_r_T, error_c_T, error_k_T});
     std::cout << s.name << ": melt fraction " << std::setprecision(4)
-              << r.melt_fraction << ", |P| " << std::setprecision(4)
-              << r.piola_stress.norm() << " MPa, r_mec " << r.heat_source + 0.0
-              << " W/mm^3" << std::endl
+              << r.thermal.melt_fraction << ", |P| " << std::setprecision(4)
+              << r.piola_stress.norm() << " MPa, r_mec "
+              << r.thermal.heat_source + 0.0 << " W/mm^3" << std::endl
               << "  derivatives match finite differences to 1e-5: "
               << (worst < 1e-5 ? "yes" : "NO") << std::endl;
     if (worst >= 1e-5)

@@ -85,43 +85,40 @@ namespace surfin
       double       initial_temperature = 25.0;
     };
 
-    /// The response of the law at one point, with its exact derivatives in
-    /// the deformation gradient F and the temperature theta.
-    struct PhaseMixtureResponse
-    {
-      /// Melt mass fraction zeta_mel (5.10) and the volume fractions
-      /// xi_sol, xi_mel of Algorithm 3, line 27.
-      double melt_fraction = 0.0, solid_volume_fraction = 0.0,
-             melt_volume_fraction = 0.0;
-      /// The part's referential mass density rho_0.
-      double density = 0.0;
-      /// Piola stress P, dP/dF (A_iJkL = dP_iJ / dF_kL) and dP/dtheta.
-      dealii::Tensor<2, 3> piola_stress;
-      dealii::Tensor<4, 3> piola_stress_derivative;
-      dealii::Tensor<2, 3> piola_stress_temperature_derivative;
-      /// Averaged heat capacity c_0 (per reference volume, (5.9)) and
-      /// conductivity k_0 (5.44), with their theta-derivatives. The heat
-      /// flux is Q = -k_0 grad_X theta (5.43).
-      double heat_capacity = 0.0, heat_capacity_derivative = 0.0;
-      double heat_conductivity = 0.0, heat_conductivity_derivative = 0.0;
-      /// Heat source of the phase transformation per reference volume,
-      /// r_mec = D - theta dD/dtheta of (5.37)-(5.38), and its derivatives.
-      double               heat_source                        = 0.0;
-      double               heat_source_temperature_derivative = 0.0;
-      dealii::Tensor<2, 3> heat_source_derivative;
-      /// The isochoric viscous deformation C_mel,v^iso at the end of the
-      /// step (the history variable).
-      dealii::SymmetricTensor<2, 3> viscous_deformation;
-    };
-
-    /// The thermal quantities of a point at rest and free of stress, with
-    /// their theta-derivatives.
+    /// The thermal quantities of a point with their theta-derivatives:
+    /// melt mass fraction zeta_mel (5.10), averaged heat capacity c_0 (per
+    /// reference volume, (5.9)) and conductivity k_0 (5.44) (the heat flux
+    /// is Q = -k_0 grad_X theta, (5.43)), and the heat source of the phase
+    /// transformation per reference volume, r_mec = D - theta dD/dtheta of
+    /// (5.37)-(5.38).
     struct CaloricResponse
     {
       double melt_fraction = 0.0;
       double heat_capacity = 0.0, heat_capacity_derivative = 0.0;
       double heat_conductivity = 0.0, heat_conductivity_derivative = 0.0;
       double heat_source = 0.0, heat_source_derivative = 0.0;
+    };
+
+    /// The response of the law at one point, with its exact derivatives in
+    /// the deformation gradient F and the temperature theta.
+    struct PhaseMixtureResponse
+    {
+      /// The thermal quantities; the heat source includes the mechanical
+      /// energies.
+      CaloricResponse thermal;
+      /// The volume fractions xi_sol, xi_mel of Algorithm 3, line 27.
+      double solid_volume_fraction = 0.0, melt_volume_fraction = 0.0;
+      /// The part's referential mass density rho_0.
+      double density = 0.0;
+      /// Piola stress P, dP/dF (A_iJkL = dP_iJ / dF_kL) and dP/dtheta.
+      dealii::Tensor<2, 3> piola_stress;
+      dealii::Tensor<4, 3> piola_stress_derivative;
+      dealii::Tensor<2, 3> piola_stress_temperature_derivative;
+      /// d r_mec / dF.
+      dealii::Tensor<2, 3> heat_source_deformation_derivative;
+      /// The isochoric viscous deformation C_mel,v^iso at the end of the
+      /// step (the history variable).
+      dealii::SymmetricTensor<2, 3> viscous_deformation;
     };
 
     /**
