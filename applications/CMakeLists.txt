@@ -1,2 +1,3 @@
 add_subdirectory(asperity_shearing)
 add_subdirectory(wear_runover)
+add_subdirectory(ded_deposition)

@@ -4,8 +4,10 @@
 #include <surfin/base/input_error.h>
 #include <surfin/base/interrupt.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -219,5 +221,16 @@ namespace surfin
         return 1;
       }
     return 0;
+  }
+
+
+  std::string
+  format_duration(const double seconds)
+  {
+    const long         s = std::lround(seconds);
+    std::ostringstream out;
+    out << s / 3600 << ':' << std::setw(2) << std::setfill('0') << (s / 60) % 60
+        << ':' << std::setw(2) << s % 60;
+    return out.str();
   }
 } // namespace surfin

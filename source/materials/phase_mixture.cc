@@ -546,6 +546,21 @@ namespace surfin
           for (unsigned int i = 0; i < 3; ++i)
             for (unsigned int j = 0; j < 3; ++j)
               C_iso_local[i][j] = C_iso[i][j].val();
+          // Start from (C_v,n + a C_iso) / (1 + a) scaled to det 1: the
+          // solution where C_v,n = C_iso, and the relaxed state C_iso of
+          // the steps much longer than the relaxation time (a >> 1), where
+          // Newton from C_v,n may not converge.
+          {
+            Matrix<double> guess;
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int j = 0; j < 3; ++j)
+                guess[i][j] = (old_viscous_deformation[i][j] +
+                               a * C_iso[i][j].val()) /
+                              (1.0 + a);
+            const double unimodular = std::cbrt(1.0 / determinant(guess));
+            for (unsigned int k = 0; k < 6; ++k)
+              x[k] = unimodular * guess[pair[k][0]][pair[k][1]];
+          }
           dealii::FullMatrix<double> jacobian(n_local, n_local);
           bool                       converged = false;
           for (unsigned int iteration = 0; iteration < 30; ++iteration)

@@ -113,10 +113,10 @@ namespace surfin
 
 
     void
-    AlphaShapeParameters::declare_parameters(dealii::ParameterHandler &prm)
+    AlphaShapeParameters::declare_parameters(
+      dealii::ParameterHandler   &prm,
+      const AlphaShapeParameters &defaults)
     {
-      // The defaults are those of the member initializers.
-      const AlphaShapeParameters defaults;
       prm.declare_entry(
         "alpha",
         dealii::Patterns::Tools::to_string(defaults.alpha),
@@ -138,6 +138,13 @@ namespace surfin
                         "Constant characteristic length l_char > 0, e.g. the "
                         "smallest point distance of the cloud. Only used "
                         "with 'characteristic length = constant'.");
+    }
+
+
+    void
+    AlphaShapeParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      declare_parameters(prm, AlphaShapeParameters());
     }
 
 

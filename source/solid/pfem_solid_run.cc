@@ -25,42 +25,6 @@ namespace surfin
         "dt,n_elements,n_changed_elements,n_rollbacks,n_points,"
         "n_points_inserted,n_points_removed\n";
 
-      std::string
-      format_duration(const double seconds)
-      {
-        const long         s = std::lround(seconds);
-        std::ostringstream out;
-        out << s / 3600 << ':' << std::setw(2) << std::setfill('0')
-            << (s / 60) % 60 << ':' << std::setw(2) << s % 60;
-        return out.str();
-      }
-
-      using Records = std::vector<std::pair<double, std::string>>;
-
-      void
-      write_binary(std::ostream &out, const Records &records)
-      {
-        write_binary(out, static_cast<std::uint64_t>(records.size()));
-        for (const auto &[time, name] : records)
-          {
-            write_binary(out, time);
-            write_binary(out, name);
-          }
-      }
-
-      void
-      read_binary(std::istream &in, Records &records)
-      {
-        std::uint64_t size = 0;
-        read_binary(in, size);
-        records.resize(size);
-        for (auto &[time, name] : records)
-          {
-            read_binary(in, time);
-            read_binary(in, name);
-          }
-      }
-
       // Bumped whenever the layout of the state changes (0002: plastic
       // history per quadrature point; 0003: the solver history after the
       // state).

@@ -125,6 +125,11 @@ namespace surfin
 
           // Energy, with the external source added to the law's.
           materials::CaloricResponse caloric = m.thermal;
+          if (!settings.transformation_heat)
+            {
+              caloric.heat_source            = 0.0;
+              caloric.heat_source_derivative = 0.0;
+            }
           caloric.heat_source += external_heat_source;
           for (unsigned int a = 0; a < theta_dofs.size(); ++a)
             {
@@ -172,17 +177,18 @@ namespace surfin
                   N_theta[b] * dV0;
             }
           // K^theta u (2.26): only the heat source depends on F.
-          for (unsigned int a = 0; a < theta_dofs.size(); ++a)
-            for (const unsigned int j : u_dofs)
-              {
-                const unsigned int  k  = fe.system_to_component_index(j).first;
-                const Tensor<1, 2> &Gj = state.G[j];
-                (*tangent)(theta_dofs[a], j) -=
-                  N_theta[a] *
-                  (m.heat_source_deformation_derivative[k][0] * Gj[0] +
-                   m.heat_source_deformation_derivative[k][1] * Gj[1]) *
-                  dV0;
-              }
+          if (settings.transformation_heat)
+            for (unsigned int a = 0; a < theta_dofs.size(); ++a)
+              for (const unsigned int j : u_dofs)
+                {
+                  const unsigned int  k = fe.system_to_component_index(j).first;
+                  const Tensor<1, 2> &Gj = state.G[j];
+                  (*tangent)(theta_dofs[a], j) -=
+                    N_theta[a] *
+                    (m.heat_source_deformation_derivative[k][0] * Gj[0] +
+                     m.heat_source_deformation_derivative[k][1] * Gj[1]) *
+                    dV0;
+                }
         }
     }
 

@@ -28,25 +28,34 @@ namespace surfin
 
 
     void
-    SurfaceHeatLoss::declare_parameters(dealii::ParameterHandler &prm)
+    SurfaceHeatLoss::declare_parameters(dealii::ParameterHandler &prm,
+                                        const SurfaceHeatLoss    &defaults)
     {
+      using dealii::Patterns::Tools::to_string;
       prm.declare_entry("heat transfer coefficient",
-                        "80e-6",
+                        to_string(defaults.heat_transfer_coefficient),
                         dealii::Patterns::Double(),
                         "Convection coefficient h_c of (5.45) (W/(mm^2 K)).");
       prm.declare_entry("emissivity",
-                        "0.4",
+                        to_string(defaults.emissivity),
                         dealii::Patterns::Double(),
                         "Emissivity eps in [0, 1] of the radiation in "
                         "(5.45).");
       prm.declare_entry("ambient temperature",
-                        "25",
+                        to_string(defaults.ambient_temperature),
                         dealii::Patterns::Double(),
                         "theta_inf of (5.45) (C).");
       prm.declare_entry("Stefan-Boltzmann constant",
-                        "5.6704e-14",
+                        to_string(defaults.stefan_boltzmann_constant),
                         dealii::Patterns::Double(),
                         "sigma in the run's units (W/(mm^2 K^4)).");
+    }
+
+
+    void
+    SurfaceHeatLoss::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      declare_parameters(prm, SurfaceHeatLoss());
     }
 
 

@@ -1,10 +1,6 @@
 // Cooling of a small, highly conducting body by convection and radiation
-// (5.45) against the lumped-capacity solution: with a uniform temperature
-// T(t) (Biot number h L / k below 1e-4 here),
-//   t(T) = rho c A / P int_T^{T_i} dT' / [h (T' - T_inf)
-//          + eps sigma (T'^4 - T_inf^4)]      (temperatures in kelvin),
-// A / P the area over the perimeter of the 2d section (Incropera et al.,
-// Fundamentals of Heat and Mass Transfer, 6th ed., 5.3, with radiation).
+// (5.45) against the lumped-capacity solution t(T) of
+// ../lumped_cooling_reference.h (Biot number h L / k below 1e-4 here).
 // A 1 mm x 1 mm square of the baseplate material (Table 5.1, conductivity
 // x 100) and the baseplate's surface (Table 5.2: h_c = 80e-6 W/(mm^2 K),
 // eps = 0.4, theta_inf = 25 C) cools from 1000 C; the test requires the
@@ -19,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "../lumped_cooling_reference.h"
 #include "heat_test_tools.h"
 
 using namespace dealii;
@@ -53,20 +50,7 @@ main()
   // rho c of the solid, A / P = 1/4 mm.
   const double rho_c = p.solid.density * p.solid.specific_heat_capacity;
   const double area_over_perimeter = 0.25;
-  const auto   reference_time      = [&](const double theta) {
-    // Composite Simpson in T' from theta to theta_initial.
-    const unsigned int m   = 2000;
-    double             sum = 0.0;
-    for (unsigned int k = 0; k <= m; ++k)
-      {
-        const double T = theta + (theta_initial - theta) * k / m;
-        sum += (k == 0 || k == m ? 1.0 : (k % 2 ? 4.0 : 2.0)) / -loss.flux(T);
-      }
-    return rho_c * area_over_perimeter * sum * (theta_initial - theta) /
-           (3.0 * m);
-  };
-
-  const double dt    = 10.0;
+  const double dt                  = 10.0;
   double       worst = 0.0, spread = 0.0;
   std::cout << "time (ms), mean temperature (C), t(T) (ms), relative error"
             << std::endl;
@@ -80,7 +64,8 @@ main()
                           *std::min_element(problem.temperature.begin(),
                                             problem.temperature.end()));
       const double t     = step * dt;
-      const double t_ref = reference_time(mean);
+      const double t_ref = test_tools::lumped_cooling_time(
+        mean, theta_initial, rho_c, area_over_perimeter, loss);
       const double error = (t - t_ref) / t_ref;
       worst              = std::max(worst, std::abs(error));
       if (step % 800 == 0)

@@ -46,6 +46,10 @@ namespace surfin
   write_used_parameters(const dealii::ParameterHandler &prm,
                         const std::string              &directory);
 
+  /// A duration in seconds as h:mm:ss (for ETAs).
+  std::string
+  format_duration(const double seconds);
+
   /**
    * The whole life of an application: parse the command line, declare the
    * parameters (@p declare), print them for --print-parameters, read and

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace surfin
@@ -82,6 +83,33 @@ namespace surfin
       read_binary(in, data);
       values.reinit(data.size());
       std::copy(data.begin(), data.end(), values.begin());
+    }
+
+    /// Output records (time, file name) of a .pvd file.
+    using OutputRecords = std::vector<std::pair<double, std::string>>;
+
+    inline void
+    write_binary(std::ostream &out, const OutputRecords &records)
+    {
+      write_binary(out, static_cast<std::uint64_t>(records.size()));
+      for (const auto &[time, name] : records)
+        {
+          write_binary(out, time);
+          write_binary(out, name);
+        }
+    }
+
+    inline void
+    read_binary(std::istream &in, OutputRecords &records)
+    {
+      std::uint64_t size = 0;
+      read_binary(in, size);
+      records.resize(size);
+      for (auto &[time, name] : records)
+        {
+          read_binary(in, time);
+          read_binary(in, name);
+        }
     }
   } // namespace base
 } // namespace surfin

@@ -38,7 +38,10 @@ namespace surfin
       double               l_char      = 1.0;
 
       /// Declares "alpha", "characteristic length" and "l_char" in the
-      /// current subsection.
+      /// current subsection, with the values of @p defaults as defaults.
+      static void
+      declare_parameters(dealii::ParameterHandler   &prm,
+                         const AlphaShapeParameters &defaults);
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       void

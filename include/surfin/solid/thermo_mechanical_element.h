@@ -30,6 +30,10 @@ namespace surfin
     {
       materials::PhaseMixtureParameters material;
       bool                              inertia = true;
+      /// Whether the heat source of the transformation r_mec (5.37)-(5.38)
+      /// enters the energy balance (the one-element example of figure 5.2
+      /// leaves it out).
+      bool transformation_heat = true;
       /// Body force per unit mass b (gravity).
       dealii::Tensor<1, 2> body_force;
     };

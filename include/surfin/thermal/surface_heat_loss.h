@@ -33,7 +33,11 @@ namespace surfin
 
       /// Declares "heat transfer coefficient", "emissivity", "ambient
       /// temperature" and "Stefan-Boltzmann constant" in the current
-      /// subsection (defaults: the baseplate of Table 5.2, units g-mm-ms).
+      /// subsection, with the values of @p defaults as defaults (those of
+      /// the member initializers: the baseplate of Table 5.2, units g-mm-ms).
+      static void
+      declare_parameters(dealii::ParameterHandler &prm,
+                         const SurfaceHeatLoss    &defaults);
       static void
       declare_parameters(dealii::ParameterHandler &prm);
       /// Reads them; an InputError for a negative coefficient or an

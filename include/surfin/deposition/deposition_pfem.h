@@ -1,0 +1,227 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
+
+#include <surfin/deposition/deposition_scene.h>
+#include <surfin/materials/phase_mixture.h>
+#include <surfin/remeshing/alpha_shape_mesher.h>
+#include <surfin/remeshing/connection_zone.h>
+#include <surfin/solid/cell_geometry.h>
+#include <surfin/solid/sparse_lu.h>
+#include <surfin/solid/thermo_mechanical_element.h>
+#include <surfin/thermal/surface_heat_loss.h>
+#include <surfin/transfer/state_transfer.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace surfin
+{
+  namespace deposition
+  {
+    /// Everything a deposition run needs from the .prm, read and checked
+    /// before the first step.
+    struct DepositionParameters
+    {
+      // Model.
+      solid::ThermoMechanicalSettings element;
+      thermal::SurfaceHeatLoss        plate_heat_loss, stream_heat_loss;
+      // Time stepping.
+      double       end_time               = 2000.0;
+      double       output_interval        = 1.0;
+      double       initial_time_step      = 1e-3;
+      double       minimum_time_step      = 1e-7;
+      double       maximum_time_step      = 1.0;
+      unsigned int easy_newton_iterations = 4;
+      unsigned int stop_after_steps       = 0;
+      // Newton.
+      unsigned int max_newton_iterations  = 15;
+      double       relative_tolerance     = 1e-8;
+      double       force_tolerance        = 1e-12;
+      double       heat_tolerance         = 1e-12;
+      double       displacement_tolerance = 1e-12;
+      double       temperature_tolerance  = 1e-9;
+      // Remeshing and transfer.
+      bool                                remesh = true;
+      remeshing::AlphaShapeParameters     alpha_shape;
+      remeshing::ConnectionZoneParameters connection;
+      transfer::TransferParameters        transfer;
+      // Results.
+      double stopped_speed       = 1e-3;
+      double solidified_fraction = 1e-4;
+      // Output and restart.
+      std::string  output_directory = "output";
+      unsigned int vtu_every        = 1;
+      bool         print_timing     = true;
+      bool         resume           = false;
+      unsigned int restart_every    = 1;
+
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// Key results of a deposition run (summary.json; used by tests).
+    struct DepositionSummary
+    {
+      double       final_time = 0.0;
+      unsigned int n_steps = 0, n_rollbacks = 0, n_newton_iterations = 0;
+      bool         completed = false;
+      std::string  stop_reason;
+      /// The largest temperature reached anywhere, and when.
+      double peak_temperature = 0.0, peak_temperature_time = 0.0;
+      /// The largest melt fraction reached anywhere.
+      double peak_melt_fraction = 0.0;
+      /// End of the deposition stage: the first time after the melt has
+      /// moved at which no point moves faster than the stopped speed (-1:
+      /// not reached).
+      double deposition_end_time = -1.0;
+      /// End of the solidification stage: the first time after melting at
+      /// which the melt fraction is below the solidified fraction everywhere
+      /// (-1: not reached), and the largest temperature then.
+      double solidification_end_time           = -1.0;
+      double temperature_at_solidification_end = 0.0;
+      /// Extent of the stream's points at the end: half width (the largest
+      /// x, half model), and height above the plate surface y = 0.
+      double       bead_half_width = 0.0, bead_height = 0.0;
+      unsigned int steps_this_run = 0;
+      double       loop_wall_time = 0.0;
+    };
+
+    /**
+     * The thermo-mechanical PFEM of the deposition (thesis chapter 5): the
+     * points carry displacement and temperature; every step solves the
+     * monolithic u-theta system (2.9)-(2.30) on the mesh of the step's
+     * start with Newton and the exact tangent (solid::ThermoMechanicalElement
+     * on the cells, thermal::surface_heat_loss_edge on the boundary edges
+     * the alpha shape found), then moves the points and regenerates the
+     * mesh: plate and stream together with the connection zone of 5.2, or
+     * one body. The history (F_n and the viscous deformation C_v) moves to
+     * the new quadrature points by the state transfer. A failed step is
+     * retried from the last good state with half the time step.
+     *
+     * One step, in order:
+     *  1. setup_system(): unknowns (u_x, u_y, theta) at every meshed point,
+     *     the Dirichlet conditions of the scene, the matrix;
+     *  2. solve_step(): Newton iterations of assemble() and an LU solve;
+     *  3. accept_step(): the history at the end of the step, the points
+     *     moved with their velocity and temperature;
+     *  4. remesh(): the mesh of the moved points, the history transferred;
+     *  5. the results of the step (history.csv, VTU at output times,
+     *     restart file).
+     */
+    class DepositionPFEM
+    {
+    public:
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+
+      /// Parse and check all parameters; throws InputError before any work.
+      explicit DepositionPFEM(dealii::ParameterHandler &prm);
+      ~DepositionPFEM();
+
+      DepositionSummary
+      run();
+
+    private:
+      /// What a rollback restores and a restart file stores.
+      struct State
+      {
+        double       time = 0.0, dt = 0.0, next_output_time = 0.0;
+        unsigned int step = 0, output_index = 0, n_rollbacks = 0, n_newton = 0;
+        DepositionSummary results;
+        bool              has_moved = false, has_melted = false;
+
+        remeshing::PointCloud                       cloud;
+        std::vector<double>                         temperature;
+        remeshing::Mesh                             mesh;
+        std::vector<solid::ThermoMechanicalHistory> history;
+        std::string                                 csv_rows;
+        std::vector<std::pair<double, std::string>> vtu_records;
+      };
+
+      DepositionParameters             parameters;
+      dealii::ParameterHandler        &prm;
+      std::unique_ptr<DepositionScene> scene;
+      solid::ThermoMechanicalElement   element;
+      dealii::FESystem<2>              fe;
+      dealii::Quadrature<2>            quadrature;
+      std::unique_ptr<State>           state;
+      dealii::TimerOutput              computing_timer;
+
+      // The system on the mesh of the present step.
+      dealii::types::global_dof_index                             n_dofs = 0;
+      std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
+      std::vector<dealii::types::global_dof_index> cell_dof_indices;
+      /// The part of every cell (from its element group).
+      std::vector<materials::PartState> cell_parts;
+      solid::CellGeometryTable          cell_geometry;
+      dealii::AffineConstraints<double> constraints;
+      dealii::SparsityPattern           sparsity_pattern;
+      dealii::SparseMatrix<double>      system_matrix;
+      dealii::Vector<double>            system_rhs;
+      solid::SparseLU                   tangent_lu;
+      /// Unknowns now and at the step's start (displacement from the mesh
+      /// configuration, temperature), the velocity at the start.
+      dealii::Vector<double> solution, old_solution, velocity;
+      /// The history at the end of the last step at its quadrature points,
+      /// waiting for the transfer.
+      transfer::QuadratureStates old_states;
+
+      /// The mesh of the points in state: plate and stream with the
+      /// connection zone, or one body; the previous boundary
+      /// @p constrained_edges is kept.
+      remeshing::Mesh
+      generate_mesh(const std::vector<std::array<unsigned int, 2>>
+                      &constrained_edges) const;
+      void
+      create_initial_state();
+      void
+      setup_system();
+      /// The step's starting values from the points.
+      void
+      initialise_solution();
+      /// The conditions at @p time with the part the solution still misses
+      /// as inhomogeneity.
+      void
+      make_constraints();
+      /// The condensed Newton system; returns the residual norms of the
+      /// momentum and the energy equations.
+      std::array<double, 2>
+      assemble(const double time, const double dt);
+      unsigned int
+      solve_step(const double time, const double dt);
+      void
+      accept_step(const double dt);
+      /// Returns the number of cells new in the mesh.
+      unsigned int
+      remesh();
+      /// Per point: the melt fraction at its temperature.
+      std::vector<double>
+      nodal_melt_fraction() const;
+      /// The quadrature points of the cells at the points' placements.
+      std::vector<dealii::Point<2>>
+      quadrature_points() const;
+      const thermal::SurfaceHeatLoss &
+      heat_loss_of(const unsigned int a, const unsigned int b) const;
+      void
+      write_vtu();
+      void
+      write_restart() const;
+      void
+      read_restart();
+      void
+      write_summary(const DepositionSummary &summary) const;
+    };
+  } // namespace deposition
+} // namespace surfin

@@ -1,0 +1,659 @@
+#include <deal.II/base/parallel.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_simplex_p.h>
+#include <deal.II/fe/mapping_fe.h>
+#include <deal.II/grid/tria.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <surfin/base/application.h>
+#include <surfin/base/input_error.h>
+#include <surfin/deposition/deposition_pfem.h>
+#include <surfin/solid/element_kernel.h>
+#include <surfin/solid/point_sparsity.h>
+#include <surfin/thermal/heat_balance.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <mutex>
+#include <sstream>
+
+namespace surfin
+{
+  namespace deposition
+  {
+    using dealii::types::global_dof_index;
+    using solid::StepFailure;
+    constexpr global_dof_index invalid_dof = dealii::numbers::invalid_dof_index;
+    /// Unknowns per point: u_x, u_y, theta.
+    constexpr unsigned int n_components          = 3;
+    constexpr unsigned int temperature_component = 2;
+    constexpr unsigned int dofs_per_cell         = 3 * n_components;
+
+    namespace
+    {
+      /**
+       * Run @p action(k) for every cell k on all threads; a StepFailure in
+       * one of them is rethrown after the loop (the first in cell order is
+       * not guaranteed, but any failure fails the step).
+       */
+      void
+      for_all_cells(const unsigned int                             n_cells,
+                    const std::function<void(const unsigned int)> &action)
+      {
+        std::atomic<bool> failed(false);
+        std::mutex        message_mutex;
+        std::string       message;
+        dealii::parallel::apply_to_subranges(
+          0u,
+          n_cells,
+          [&](const unsigned int begin, const unsigned int end) {
+            for (unsigned int k = begin; k < end && !failed; ++k)
+              try
+                {
+                  action(k);
+                }
+              catch (const StepFailure &failure)
+                {
+                  std::lock_guard<std::mutex> lock(message_mutex);
+                  if (!failed)
+                    message = failure.what();
+                  failed = true;
+                }
+          },
+          64);
+        if (failed)
+          throw StepFailure(message);
+      }
+    } // namespace
+
+
+    void
+    DepositionPFEM::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      DepositionParameters::declare_parameters(prm);
+      declare_scene_parameters(prm);
+    }
+
+
+    DepositionPFEM::DepositionPFEM(dealii::ParameterHandler &prm)
+        : parameters([&]() {
+          DepositionParameters p;
+          p.parse_parameters(prm);
+          return p;
+        }())
+        , prm(prm)
+        , scene(create_scene(prm))
+        , element(parameters.element)
+        , fe(dealii::FE_SimplexP<2>(1), n_components)
+        , quadrature(solid::three_point_triangle_rule())
+        , computing_timer(std::cout,
+                          dealii::TimerOutput::never,
+                          dealii::TimerOutput::wall_times)
+    {
+      prepare_output_directory(parameters.output_directory);
+      if (parameters.resume)
+        require_parameter(std::filesystem::exists(parameters.output_directory +
+                                                  "/restart.bin"),
+                          "restart/resume",
+                          "is true, but there is no restart file " +
+                            parameters.output_directory + "/restart.bin");
+    }
+
+
+    DepositionPFEM::~DepositionPFEM() = default;
+
+
+    remeshing::Mesh
+    DepositionPFEM::generate_mesh(
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges) const
+    {
+      const auto &cloud = state->cloud;
+      // Convex hull: the stream and the plate are meshed across the gap
+      // between their previous boundaries (the connection zone).
+      if (scene->has_connection_zone())
+        return remeshing::generate_connected_mesh(cloud.X,
+                                                  cloud.group,
+                                                  constrained_edges,
+                                                  parameters.alpha_shape,
+                                                  parameters.connection,
+                                                  cloud.d_avg);
+      return remeshing::generate_alpha_shape_mesh(cloud.X,
+                                                  constrained_edges,
+                                                  parameters.alpha_shape,
+                                                  cloud.d_avg);
+    }
+
+
+    void
+    DepositionPFEM::create_initial_state()
+    {
+      state       = std::make_unique<State>();
+      auto &cloud = state->cloud;
+      scene->create_points(cloud, state->temperature);
+
+      // The Delaunay mesh of the seed points gives d_avg of (2.54) for the
+      // first alpha shape.
+      remeshing::AlphaShapeParameters keep_all;
+      keep_all.alpha       = 1e30;
+      keep_all.length_mode = remeshing::CharacteristicLength::constant;
+      const remeshing::Mesh delaunay =
+        remeshing::generate_alpha_shape_mesh(cloud.X, {}, keep_all, {});
+      cloud.d_avg = remeshing::average_neighbour_distance(cloud.X, delaunay);
+      state->mesh = generate_mesh(delaunay.boundary_edges);
+      if (state->mesh.cells.empty())
+        throw InputError("remeshing/alpha",
+                         "rejects every triangle of the initial points");
+      state->history.assign(state->mesh.cells.size() * quadrature.size(),
+                            solid::ThermoMechanicalHistory());
+      state->dt               = parameters.initial_time_step;
+      state->next_output_time = parameters.output_interval;
+      setup_system();
+    }
+
+
+    void
+    DepositionPFEM::setup_system()
+    {
+      const auto &cloud = state->cloud;
+      const auto &cells = state->mesh.cells;
+      // Unknowns by point (point, then component); points in no cell have
+      // none.
+      std::vector<bool> in_mesh(cloud.size(), false);
+      for (const auto &cell : cells)
+        for (const unsigned int p : cell)
+          in_mesh[p] = true;
+      point_dofs.assign(cloud.size(),
+                        {{invalid_dof, invalid_dof, invalid_dof}});
+      n_dofs = 0;
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (in_mesh[p])
+          for (unsigned int c = 0; c < n_components; ++c)
+            point_dofs[p][c] = n_dofs++;
+      cell_dof_indices.resize(cells.size() * dofs_per_cell);
+      cell_parts.resize(cells.size());
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            {
+              const auto [c, v] = fe.system_to_component_index(i);
+              cell_dof_indices[k * dofs_per_cell + i] =
+                point_dofs[cells[k][v]][c];
+            }
+          cell_parts[k] =
+            scene->part(remeshing::element_group(cells[k], cloud.group));
+        }
+      cell_geometry.reinit(fe, quadrature, cloud.X, cells);
+
+      initialise_solution();
+      make_constraints();
+      solid::make_point_sparsity_pattern(
+        cells, point_dofs, n_components, n_dofs, constraints, sparsity_pattern);
+      system_matrix.reinit(sparsity_pattern);
+      system_rhs.reinit(n_dofs);
+    }
+
+
+    void
+    DepositionPFEM::initialise_solution()
+    {
+      const auto &cloud = state->cloud;
+      solution.reinit(n_dofs);
+      velocity.reinit(n_dofs);
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (point_dofs[p][0] != invalid_dof)
+          {
+            solution[point_dofs[p][temperature_component]] =
+              state->temperature[p];
+            for (unsigned int c = 0; c < 2; ++c)
+              velocity[point_dofs[p][c]] = cloud.velocity[p][c];
+          }
+      old_solution = solution;
+    }
+
+
+    void
+    DepositionPFEM::make_constraints()
+    {
+      const auto &cloud = state->cloud;
+      constraints.clear();
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        {
+          if (point_dofs[p][0] == invalid_dof)
+            continue;
+          const FieldCondition condition =
+            scene->condition(cloud.boundary_tags[p]);
+          for (unsigned int c = 0; c < n_components; ++c)
+            if (condition.fixed[c])
+              {
+                const global_dof_index dof = point_dofs[p][c];
+                // Displacements are held at the initial placement,
+                // temperatures at the condition's value.
+                const double target = c == temperature_component
+                                        ? condition.temperature
+                                        : -cloud.u[p][c];
+                constraints.add_line(dof);
+                constraints.set_inhomogeneity(dof, target - solution[dof]);
+              }
+        }
+      constraints.close();
+    }
+
+
+    const thermal::SurfaceHeatLoss &
+    DepositionPFEM::heat_loss_of(const unsigned int a,
+                                 const unsigned int b) const
+    {
+      const auto &group = state->cloud.group;
+      return group[a] == remeshing::plate_group &&
+                 group[b] == remeshing::plate_group
+               ? parameters.plate_heat_loss
+               : parameters.stream_heat_loss;
+    }
+
+
+    std::array<double, 2>
+    DepositionPFEM::assemble(const double time, const double dt)
+    {
+      dealii::TimerOutput::Scope timer(computing_timer, "assembly");
+      const auto                &cells   = state->mesh.cells;
+      const unsigned int         n_cells = cells.size();
+      const double r_ext = scene->external_heat_source(time - dt, time);
+
+      // The cell contributions in parallel, added in cell order.
+      std::vector<dealii::FullMatrix<double>> cell_matrices(
+        n_cells, dealii::FullMatrix<double>(dofs_per_cell));
+      std::vector<dealii::Vector<double>> cell_residuals(
+        n_cells, dealii::Vector<double>(dofs_per_cell));
+      for_all_cells(n_cells, [&](const unsigned int k) {
+        dealii::Vector<double> d(dofs_per_cell), d_old(dofs_per_cell),
+          v(dofs_per_cell);
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const global_dof_index dof =
+              cell_dof_indices[k * dofs_per_cell + i];
+            d[i]     = solution[dof];
+            d_old[i] = old_solution[dof];
+            v[i]     = velocity[dof];
+          }
+        element.assemble(cell_geometry.cell(k),
+                         state->history.cbegin() + k * quadrature.size(),
+                         cell_parts[k],
+                         d,
+                         d_old,
+                         v,
+                         dt,
+                         r_ext,
+                         cell_residuals[k],
+                         &cell_matrices[k]);
+      });
+
+      system_matrix = 0;
+      system_rhs    = 0;
+      dealii::Vector<double>        residual(n_dofs);
+      std::vector<global_dof_index> dofs(dofs_per_cell);
+      for (unsigned int k = 0; k < n_cells; ++k)
+        {
+          std::copy_n(cell_dof_indices.begin() + k * dofs_per_cell,
+                      dofs_per_cell,
+                      dofs.begin());
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            residual[dofs[i]] += cell_residuals[k][i];
+          cell_residuals[k] *= -1.0;
+          constraints.distribute_local_to_global(cell_matrices[k],
+                                                 cell_residuals[k],
+                                                 dofs,
+                                                 system_matrix,
+                                                 system_rhs,
+                                                 true);
+        }
+
+      // Convection and radiation on the boundary the alpha shape found.
+      const auto                   &cloud = state->cloud;
+      dealii::FullMatrix<double>    edge_matrix(2, 2);
+      dealii::Vector<double>        edge_residual(2);
+      std::vector<global_dof_index> edge_dofs(2);
+      for (const auto &[a, b] : state->mesh.boundary_edges)
+        {
+          if (!scene->loses_heat(cloud.boundary_tags[a],
+                                 cloud.boundary_tags[b]))
+            continue;
+          edge_dofs = {point_dofs[a][temperature_component],
+                       point_dofs[b][temperature_component]};
+          thermal::surface_heat_loss_edge(cloud.X[a],
+                                          cloud.X[b],
+                                          solution[edge_dofs[0]],
+                                          solution[edge_dofs[1]],
+                                          heat_loss_of(a, b),
+                                          edge_residual,
+                                          &edge_matrix);
+          for (unsigned int i = 0; i < 2; ++i)
+            residual[edge_dofs[i]] += edge_residual[i];
+          edge_residual *= -1.0;
+          constraints.distribute_local_to_global(edge_matrix,
+                                                 edge_residual,
+                                                 edge_dofs,
+                                                 system_matrix,
+                                                 system_rhs,
+                                                 true);
+        }
+
+      std::array<double, 2> norms = {{0.0, 0.0}};
+      for (global_dof_index i = 0; i < n_dofs; ++i)
+        if (!constraints.is_constrained(i))
+          norms[i % n_components == temperature_component] +=
+            residual[i] * residual[i];
+      return {{std::sqrt(norms[0]), std::sqrt(norms[1])}};
+    }
+
+
+    unsigned int
+    DepositionPFEM::solve_step(const double time, const double dt)
+    {
+      solution                    = old_solution;
+      std::array<double, 2> first = {{0.0, 0.0}};
+      // The largest displacement and temperature change of the last
+      // correction.
+      std::array<double, 2>  correction_size = {{0.0, 0.0}};
+      dealii::Vector<double> correction(n_dofs);
+      for (unsigned int iteration = 0;
+           iteration <= parameters.max_newton_iterations;
+           ++iteration)
+        {
+          make_constraints();
+          const auto norms = assemble(time, dt);
+          if (!std::isfinite(norms[0]) || !std::isfinite(norms[1]))
+            throw StepFailure("the residual is not finite");
+          if (iteration == 0)
+            first = norms;
+          else if ((norms[0] <=
+                      std::max(parameters.relative_tolerance * first[0],
+                               parameters.force_tolerance) &&
+                    norms[1] <=
+                      std::max(parameters.relative_tolerance * first[1],
+                               parameters.heat_tolerance)) ||
+                   (correction_size[0] <= parameters.displacement_tolerance &&
+                    correction_size[1] <= parameters.temperature_tolerance))
+            return iteration;
+          if (iteration == parameters.max_newton_iterations)
+            break;
+          dealii::TimerOutput::Scope timer(computing_timer, "solve");
+          tangent_lu.factorize(system_matrix);
+          tangent_lu.vmult(correction, system_rhs);
+          constraints.distribute(correction);
+          solution += correction;
+          correction_size = {{0.0, 0.0}};
+          for (global_dof_index i = 0; i < n_dofs; ++i)
+            {
+              double &size =
+                correction_size[i % n_components == temperature_component];
+              size = std::max(size, std::abs(correction[i]));
+            }
+        }
+      throw StepFailure("Newton did not converge in " +
+                        std::to_string(parameters.max_newton_iterations) +
+                        " iterations");
+    }
+
+
+    std::vector<dealii::Point<2>>
+    DepositionPFEM::quadrature_points() const
+    {
+      const auto                   &X     = state->cloud.X;
+      const auto                   &cells = state->mesh.cells;
+      std::vector<dealii::Point<2>> points;
+      points.reserve(cells.size() * quadrature.size());
+      for (const auto &cell : cells)
+        for (const auto &xi : quadrature.get_points())
+          points.push_back(dealii::Point<2>((1.0 - xi[0] - xi[1]) * X[cell[0]] +
+                                            xi[0] * X[cell[1]] +
+                                            xi[1] * X[cell[2]]));
+      return points;
+    }
+
+
+    void
+    DepositionPFEM::accept_step(const double dt)
+    {
+      auto &s = *state;
+      // The history at the end of the step, at the old quadrature points.
+      std::vector<solid::ThermoMechanicalHistory> updated(s.history.size());
+      for_all_cells(s.mesh.cells.size(), [&](const unsigned int k) {
+        dealii::Vector<double> d(dofs_per_cell), d_old(dofs_per_cell);
+        for (unsigned int i = 0; i < dofs_per_cell; ++i)
+          {
+            const global_dof_index dof =
+              cell_dof_indices[k * dofs_per_cell + i];
+            d[i]     = solution[dof];
+            d_old[i] = old_solution[dof];
+          }
+        element.updated_history(cell_geometry.cell(k),
+                                s.history.cbegin() + k * quadrature.size(),
+                                cell_parts[k],
+                                d,
+                                d_old,
+                                dt,
+                                updated.begin() + k * quadrature.size());
+      });
+
+      auto &cloud = s.cloud;
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        if (point_dofs[p][0] != invalid_dof)
+          {
+            for (unsigned int c = 0; c < 2; ++c)
+              {
+                const double delta = solution[point_dofs[p][c]];
+                cloud.X[p][c] += delta;
+                cloud.u[p][c] += delta;
+                cloud.velocity[p][c] = delta / dt;
+              }
+            s.temperature[p] = solution[point_dofs[p][temperature_component]];
+          }
+
+      if (!parameters.remesh)
+        {
+          s.history = std::move(updated);
+          return;
+        }
+      // F_n and C_v for the transfer, at the moved quadrature points.
+      old_states.tensor_kinds = {transfer::TensorKind::deformation,
+                                 transfer::TensorKind::isochoric_deformation};
+      old_states.scalar_kinds = {};
+      old_states.positions    = quadrature_points();
+      old_states.allocate();
+      for (std::size_t q = 0; q < updated.size(); ++q)
+        {
+          old_states.tensors[2 * q]     = updated[q].F_history;
+          old_states.tensors[2 * q + 1] = updated[q].viscous_deformation;
+        }
+    }
+
+
+    unsigned int
+    DepositionPFEM::remesh()
+    {
+      auto &s     = *state;
+      auto &cloud = s.cloud;
+      if (!parameters.remesh)
+        {
+          // The same cells on the moved points.
+          cell_geometry.reinit(fe, quadrature, cloud.X, s.mesh.cells);
+          initialise_solution();
+          return 0;
+        }
+
+      std::vector<unsigned int> kept_cell_origin;
+      unsigned int              n_changed = 0;
+      {
+        dealii::TimerOutput::Scope timer(computing_timer, "remeshing");
+        cloud.d_avg = remeshing::average_neighbour_distance(cloud.X, s.mesh);
+        remeshing::Mesh mesh;
+        try
+          {
+            mesh = generate_mesh(s.mesh.boundary_edges);
+          }
+        catch (const std::exception &error)
+          {
+            // E.g. the previous boundary now crosses itself.
+            throw StepFailure(std::string("remeshing failed: ") + error.what());
+          }
+        if (mesh.cells.empty())
+          throw StepFailure("the alpha shape rejects every triangle");
+
+        // Cells of the previous mesh kept by the new one (both canonical
+        // and sorted: one merging pass) keep their quadrature points.
+        kept_cell_origin.assign(mesh.cells.size(),
+                                dealii::numbers::invalid_unsigned_int);
+        unsigned int old = 0;
+        for (unsigned int c = 0; c < mesh.cells.size(); ++c)
+          {
+            while (old < s.mesh.cells.size() &&
+                   s.mesh.cells[old] < mesh.cells[c])
+              ++old;
+            if (old < s.mesh.cells.size() && s.mesh.cells[old] == mesh.cells[c])
+              kept_cell_origin[c] = old;
+            else
+              ++n_changed;
+          }
+
+        // Points the alpha shape left without a cell leave the body.
+        std::vector<bool> used(cloud.size(), false);
+        for (const auto &cell : mesh.cells)
+          for (const unsigned int p : cell)
+            used[p] = true;
+        if (std::find(used.begin(), used.end(), false) != used.end())
+          {
+            const auto          new_index = cloud.compact(used);
+            std::vector<double> temperature;
+            for (unsigned int p = 0; p < used.size(); ++p)
+              if (used[p])
+                temperature.push_back(s.temperature[p]);
+            s.temperature = std::move(temperature);
+            for (auto &cell : mesh.cells)
+              for (auto &p : cell)
+                p = new_index[p];
+            for (auto &edge : mesh.boundary_edges)
+              for (auto &p : edge)
+                p = new_index[p];
+          }
+        s.mesh = std::move(mesh);
+        setup_system();
+      }
+
+      dealii::TimerOutput::Scope timer(computing_timer, "transfer");
+      transfer::QuadratureStates transferred;
+      transferred.tensor_kinds      = old_states.tensor_kinds;
+      transferred.positions         = quadrature_points();
+      const unsigned int        n_q = quadrature.size();
+      std::vector<unsigned int> candidates(
+        transferred.n_points(), dealii::numbers::invalid_unsigned_int);
+      for (unsigned int c = 0; c < kept_cell_origin.size(); ++c)
+        if (kept_cell_origin[c] != dealii::numbers::invalid_unsigned_int)
+          for (unsigned int q = 0; q < n_q; ++q)
+            candidates[c * n_q + q] = kept_cell_origin[c] * n_q + q;
+      transfer::transfer_states(parameters.transfer,
+                                old_states,
+                                transferred,
+                                candidates);
+      s.history.resize(transferred.n_points());
+      for (std::size_t q = 0; q < s.history.size(); ++q)
+        {
+          s.history[q].F_history = transferred.tensors[2 * q];
+          s.history[q].viscous_deformation =
+            dealii::symmetrize(transferred.tensors[2 * q + 1]);
+          if (!(determinant(s.history[q].F_history) > 0))
+            throw StepFailure("the transferred history has det F <= 0");
+        }
+      return n_changed;
+    }
+
+
+    std::vector<double>
+    DepositionPFEM::nodal_melt_fraction() const
+    {
+      const materials::PartState any_part;
+      std::vector<double>        fraction(state->temperature.size());
+      for (std::size_t p = 0; p < fraction.size(); ++p)
+        fraction[p] = element.law()
+                        .caloric_response(state->temperature[p],
+                                          state->temperature[p],
+                                          1.0,
+                                          any_part)
+                        .melt_fraction;
+      return fraction;
+    }
+
+
+    void
+    DepositionPFEM::write_vtu()
+    {
+      dealii::TimerOutput::Scope timer(computing_timer, "output");
+      auto                      &s     = *state;
+      const auto                &cloud = s.cloud;
+
+      dealii::Triangulation<2> triangulation;
+      remeshing::build_triangulation(cloud.X,
+                                     s.mesh,
+                                     cloud.boundary_tags,
+                                     triangulation);
+      dealii::DoFHandler<2> dof_handler(triangulation);
+      dof_handler.distribute_dofs(fe);
+      const auto             melt_fraction = nodal_melt_fraction();
+      dealii::Vector<double> nodal(dof_handler.n_dofs());
+      dealii::Vector<double> point_melt_fraction(dof_handler.n_dofs());
+      const std::size_t      n_cells = s.mesh.cells.size();
+      dealii::Vector<double> cell_melt_fraction(n_cells), cell_group(n_cells);
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          const unsigned int k = cell->active_cell_index();
+          for (unsigned int v = 0; v < 3; ++v)
+            {
+              const unsigned int p = cell->vertex_index(v);
+              for (unsigned int c = 0; c < 2; ++c)
+                nodal[cell->vertex_dof_index(v, c)] = cloud.u[p][c];
+              nodal[cell->vertex_dof_index(v, temperature_component)] =
+                s.temperature[p];
+              cell_melt_fraction[k] += melt_fraction[p] / 3.0;
+            }
+          cell_group[k] = static_cast<double>(
+            remeshing::element_group(s.mesh.cells[k], cloud.group));
+        }
+
+      const std::vector<std::string> names = {"displacement",
+                                              "displacement",
+                                              "temperature"};
+      using DCI =
+        dealii::DataComponentInterpretation::DataComponentInterpretation;
+      const std::vector<DCI> interpretation = {
+        dealii::DataComponentInterpretation::component_is_part_of_vector,
+        dealii::DataComponentInterpretation::component_is_part_of_vector,
+        dealii::DataComponentInterpretation::component_is_scalar};
+      dealii::DataOut<2> data_out;
+      data_out.attach_dof_handler(dof_handler);
+      data_out.add_data_vector(nodal,
+                               names,
+                               dealii::DataOut<2>::type_dof_data,
+                               interpretation);
+      data_out.add_data_vector(cell_melt_fraction,
+                               "melt_fraction",
+                               dealii::DataOut<2>::type_cell_data);
+      data_out.add_data_vector(cell_group,
+                               "element_group",
+                               dealii::DataOut<2>::type_cell_data);
+      const dealii::MappingFE<2> mapping(dealii::FE_SimplexP<2>(1));
+      data_out.build_patches(mapping, 1);
+
+      std::ostringstream name;
+      name << "solution-" << std::setw(5) << std::setfill('0') << s.output_index
+           << ".vtu";
+      std::ofstream file(parameters.output_directory + "/" + name.str());
+      data_out.write_vtu(file);
+      s.vtu_records.emplace_back(s.time, name.str());
+      std::ofstream pvd(parameters.output_directory + "/solution.pvd");
+      dealii::DataOutBase::write_pvd_record(pvd, s.vtu_records);
+    }
+  } // namespace deposition
+} // namespace surfin

@@ -1,0 +1,277 @@
+#include <surfin/base/input_error.h>
+#include <surfin/deposition/deposition_pfem.h>
+
+namespace surfin
+{
+  namespace deposition
+  {
+    void
+    DepositionParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii;
+      prm.enter_subsection("material");
+      {
+        materials::PhaseMixtureParameters::declare_parameters(prm);
+        prm.declare_entry(
+          "transformation heat",
+          "true",
+          Patterns::Bool(),
+          "Whether the heat source of the transformation r_mec (5.37)-(5.38) "
+          "(latent heat and the phases' energy difference) enters the energy "
+          "balance; the one-element example of figure 5.2 leaves it out.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("heat loss");
+      {
+        // Table 5.2: the stream's rough surface under shielding gas loses
+        // more than the plate.
+        prm.enter_subsection("plate");
+        thermal::SurfaceHeatLoss::declare_parameters(prm);
+        prm.leave_subsection();
+        prm.enter_subsection("stream");
+        thermal::SurfaceHeatLoss stream;
+        stream.heat_transfer_coefficient = 800e-6;
+        stream.emissivity                = 0.81;
+        thermal::SurfaceHeatLoss::declare_parameters(prm, stream);
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("loads");
+      {
+        prm.declare_entry("inertia",
+                          "true",
+                          Patterns::Bool(),
+                          "Include the inertia term of (2.13) with implicit "
+                          "Euler (2.22).");
+        prm.declare_entry("gravity",
+                          "0, -9.81e-3",
+                          Patterns::List(Patterns::Double(), 2, 2),
+                          "Body force per unit mass b (mm/ms^2).");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("time");
+      {
+        prm.declare_entry("end time",
+                          "2000",
+                          Patterns::Double(),
+                          "End of the run (ms). Must be > 0.");
+        prm.declare_entry("output interval",
+                          "10",
+                          Patterns::Double(),
+                          "Time between outputs (VTU, restart file); steps "
+                          "end on the output times. Must be in (0, end "
+                          "time].");
+        prm.declare_entry("initial time step",
+                          "1e-3",
+                          Patterns::Double(),
+                          "dt of the first step (ms), in [minimum time step, "
+                          "maximum time step].");
+        prm.declare_entry("minimum time step",
+                          "1e-7",
+                          Patterns::Double(),
+                          "The run stops when a failed step would need a "
+                          "smaller dt (ms).");
+        prm.declare_entry("maximum time step",
+                          "1",
+                          Patterns::Double(),
+                          "dt grows up to this (ms).");
+        prm.declare_entry("easy iterations",
+                          "4",
+                          Patterns::Integer(1),
+                          "A step that converges in at most this many Newton "
+                          "iterations doubles dt for the next one.");
+        prm.declare_entry("stop after steps",
+                          "0",
+                          Patterns::Integer(0),
+                          "Stop after this many steps of this invocation, "
+                          "with a restart file (0: run to the end time).");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("nonlinear solver");
+      {
+        prm.declare_entry("max iterations",
+                          "15",
+                          Patterns::Integer(1),
+                          "Newton iterations per step before the step is "
+                          "retried with half the time step.");
+        prm.declare_entry("relative tolerance",
+                          "1e-8",
+                          Patterns::Double(0),
+                          "Converged when the momentum and the energy "
+                          "residual have each fallen by this factor from "
+                          "the step's first iteration (or below their "
+                          "absolute tolerances).");
+        prm.declare_entry("force tolerance",
+                          "1e-12",
+                          Patterns::Double(0),
+                          "Absolute tolerance of the momentum residual (N "
+                          "per mm of depth in g-mm-ms units).");
+        prm.declare_entry("heat tolerance",
+                          "1e-12",
+                          Patterns::Double(0),
+                          "Absolute tolerance of the energy residual (W per "
+                          "mm of depth).");
+        prm.declare_entry(
+          "displacement tolerance",
+          "1e-12",
+          Patterns::Double(0),
+          "Also converged when no displacement of the last correction "
+          "exceeds this (mm) and no temperature exceeds the temperature "
+          "tolerance: the residual then stands at its round-off floor (the "
+          "melt's local viscous iteration and the stiff solid leave one "
+          "above the absolute tolerances).");
+        prm.declare_entry("temperature tolerance",
+                          "1e-9",
+                          Patterns::Double(0),
+                          "See displacement tolerance (K).");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("remeshing");
+      {
+        prm.declare_entry("remesh",
+                          "true",
+                          Patterns::Bool(),
+                          "true: regenerate the mesh from the points after "
+                          "every step (PFEM); false: keep the initial "
+                          "connectivity (updated-Lagrangian FEM).");
+        // The thesis' alpha for the deposition (5.3.3), on the local
+        // characteristic length of the mixed plate and stream seeds.
+        remeshing::AlphaShapeParameters alpha_shape;
+        alpha_shape.alpha       = 1.4;
+        alpha_shape.length_mode = remeshing::CharacteristicLength::local;
+        remeshing::AlphaShapeParameters::declare_parameters(prm, alpha_shape);
+        prm.enter_subsection("connection zone");
+        remeshing::ConnectionZoneParameters::declare_parameters(prm);
+        prm.leave_subsection();
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("transfer");
+      transfer::TransferParameters::declare_parameters(prm);
+      prm.leave_subsection();
+
+      prm.enter_subsection("results");
+      {
+        prm.declare_entry("stopped speed",
+                          "1e-3",
+                          Patterns::Double(0),
+                          "The deposition stage ends when no point moves "
+                          "faster than this (mm/ms = m/s).");
+        prm.declare_entry("solidified fraction",
+                          "1e-4",
+                          Patterns::Double(0),
+                          "The solidification stage ends when the melt "
+                          "fraction is below this everywhere (thesis 5.3.4: "
+                          "0.01 %).");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("output");
+      {
+        prm.declare_entry("directory",
+                          "output",
+                          Patterns::Anything(),
+                          "Folder of the results (created if missing).");
+        prm.declare_entry("vtu every",
+                          "1",
+                          Patterns::Integer(0),
+                          "Write the VTU files at every n-th output time (0: "
+                          "none).");
+        prm.declare_entry("print timing",
+                          "true",
+                          Patterns::Bool(),
+                          "Print the ETA and the timing summary (off in "
+                          "tests, whose output must not depend on the "
+                          "machine).");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("restart");
+      {
+        prm.declare_entry("resume",
+                          "false",
+                          Patterns::Bool(),
+                          "Continue from restart.bin in the output folder.");
+        prm.declare_entry("every",
+                          "1",
+                          Patterns::Integer(1),
+                          "Write restart.bin at every n-th output time.");
+      }
+      prm.leave_subsection();
+    }
+
+
+    void
+    DepositionParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "material", [&]() {
+        element.material.parse_parameters(prm);
+        element.transformation_heat = prm.get_bool("transformation heat");
+      });
+      const double absolute_zero = element.material.absolute_zero;
+      in_subsection(prm, "heat loss/plate", [&]() {
+        plate_heat_loss.parse_parameters(prm, absolute_zero);
+      });
+      in_subsection(prm, "heat loss/stream", [&]() {
+        stream_heat_loss.parse_parameters(prm, absolute_zero);
+      });
+      in_subsection(prm, "loads", [&]() {
+        element.inertia = prm.get_bool("inertia");
+        const auto g    = dealii::Utilities::string_to_double(
+          dealii::Utilities::split_string_list(prm.get("gravity")));
+        element.body_force = dealii::Tensor<1, 2>({g[0], g[1]});
+      });
+      in_subsection(prm, "time", [&]() {
+        end_time               = get_positive_double(prm, "end time");
+        output_interval        = get_positive_double(prm, "output interval");
+        initial_time_step      = get_positive_double(prm, "initial time step");
+        minimum_time_step      = get_positive_double(prm, "minimum time step");
+        maximum_time_step      = get_positive_double(prm, "maximum time step");
+        easy_newton_iterations = prm.get_integer("easy iterations");
+        stop_after_steps       = prm.get_integer("stop after steps");
+        require_parameter(output_interval <= end_time,
+                          "output interval",
+                          "must not exceed the end time");
+        require_parameter(minimum_time_step <= initial_time_step &&
+                            initial_time_step <= maximum_time_step,
+                          "initial time step",
+                          "must lie in [minimum time step, maximum time "
+                          "step]");
+      });
+      in_subsection(prm, "nonlinear solver", [&]() {
+        max_newton_iterations  = prm.get_integer("max iterations");
+        relative_tolerance     = prm.get_double("relative tolerance");
+        force_tolerance        = prm.get_double("force tolerance");
+        heat_tolerance         = prm.get_double("heat tolerance");
+        displacement_tolerance = prm.get_double("displacement tolerance");
+        temperature_tolerance  = prm.get_double("temperature tolerance");
+      });
+      in_subsection(prm, "remeshing", [&]() {
+        remesh = prm.get_bool("remesh");
+        alpha_shape.parse_parameters(prm);
+        in_subsection(prm, "connection zone", [&]() {
+          connection.parse_parameters(prm);
+        });
+      });
+      in_subsection(prm, "transfer", [&]() { transfer.parse_parameters(prm); });
+      in_subsection(prm, "results", [&]() {
+        stopped_speed       = get_positive_double(prm, "stopped speed");
+        solidified_fraction = get_positive_double(prm, "solidified fraction");
+      });
+      in_subsection(prm, "output", [&]() {
+        output_directory = prm.get("directory");
+        vtu_every        = prm.get_integer("vtu every");
+        print_timing     = prm.get_bool("print timing");
+      });
+      in_subsection(prm, "restart", [&]() {
+        resume        = prm.get_bool("resume");
+        restart_every = prm.get_integer("every");
+      });
+    }
+  } // namespace deposition
+} // namespace surfin

@@ -1,0 +1,376 @@
+#include <surfin/base/application.h>
+#include <surfin/base/binary_io.h>
+#include <surfin/base/interrupt.h>
+#include <surfin/deposition/deposition_pfem.h>
+#include <surfin/solid/element_kernel.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace surfin
+{
+  namespace deposition
+  {
+    namespace
+    {
+      using base::read_binary;
+      using base::write_binary;
+
+      const std::string csv_header =
+        "step,time,dt,newton_iterations,n_elements,n_changed_elements,"
+        "n_points,n_rollbacks,min_temperature,max_temperature,"
+        "max_melt_fraction,max_speed,"
+        "bead_half_width,bead_height\n";
+
+      constexpr std::uint64_t restart_magic = 0x73757266444544'01ull;
+
+      /// Every field of the run state, in restart-file order.
+      template <typename StateType, typename Visitor>
+      void
+      visit_state(StateType &s, Visitor &&field)
+      {
+        field(s.time);
+        field(s.dt);
+        field(s.next_output_time);
+        field(s.step);
+        field(s.output_index);
+        field(s.n_rollbacks);
+        field(s.n_newton);
+        field(s.has_moved);
+        field(s.has_melted);
+        field(s.results.peak_temperature);
+        field(s.results.peak_temperature_time);
+        field(s.results.peak_melt_fraction);
+        field(s.results.deposition_end_time);
+        field(s.results.solidification_end_time);
+        field(s.results.temperature_at_solidification_end);
+        field(s.cloud.X);
+        field(s.cloud.u);
+        field(s.cloud.velocity);
+        field(s.cloud.d_avg);
+        field(s.cloud.phi);
+        field(s.cloud.reference_nodal_force);
+        field(s.cloud.boundary_tags);
+        field(s.cloud.group);
+        field(s.temperature);
+        field(s.mesh.cells);
+        field(s.mesh.boundary_edges);
+        field(s.mesh.loop_starts);
+        field(s.history);
+        field(s.csv_rows);
+        field(s.vtu_records);
+      }
+    } // namespace
+
+
+    DepositionSummary
+    DepositionPFEM::run()
+    {
+      write_used_parameters(prm, parameters.output_directory);
+      const std::string csv_file = parameters.output_directory + "/history.csv";
+      if (parameters.resume)
+        {
+          read_restart();
+          std::cout << "Resuming at t = " << state->time << " (step "
+                    << state->step << ")" << std::endl;
+        }
+      else
+        {
+          create_initial_state();
+          state->csv_rows = csv_header;
+          if (parameters.vtu_every > 0)
+            write_vtu();
+        }
+      std::ofstream(csv_file) << state->csv_rows;
+      std::cout << "ded_deposition: " << state->cloud.size() << " points, "
+                << state->mesh.cells.size() << " elements, " << n_dofs
+                << " unknowns" << std::endl;
+
+      const auto        wall_start = std::chrono::steady_clock::now();
+      const double      start_time = state->time;
+      const double      end        = parameters.end_time;
+      const double      eps        = 1e-12 * end;
+      State             good       = *state;
+      unsigned int      steps_done = 0;
+      DepositionSummary summary;
+      const auto        summarise = [&](const std::string &stop_reason) {
+        summary                     = state->results;
+        summary.final_time          = state->time;
+        summary.n_steps             = state->step;
+        summary.n_rollbacks         = state->n_rollbacks;
+        summary.n_newton_iterations = state->n_newton;
+        summary.completed           = state->time >= end - eps;
+        summary.stop_reason         = stop_reason;
+        summary.steps_this_run      = steps_done;
+        summary.loop_wall_time =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                        wall_start)
+            .count();
+        write_summary(summary);
+      };
+
+      const base::InterruptHandler interrupt_handler;
+      while (state->time < end - eps)
+        {
+          if (const int signal = base::InterruptHandler::received())
+            {
+              write_restart();
+              summarise(base::signal_name(signal));
+              throw base::Interrupted(
+                signal,
+                "stopped by " + base::signal_name(signal) + " after step " +
+                  std::to_string(state->step) +
+                  "; the restart file and summary.json are in " +
+                  parameters.output_directory +
+                  ", resume with --set \"restart/resume=true\"");
+            }
+          if (parameters.stop_after_steps > 0 &&
+              steps_done == parameters.stop_after_steps)
+            {
+              write_restart();
+              std::cout << "Stopping after " << steps_done
+                        << " steps as asked; resume with restart/resume = "
+                           "true"
+                        << std::endl;
+              break;
+            }
+          const double target =
+            std::min(state->time + state->dt, state->next_output_time);
+          const double dt = target - state->time;
+          try
+            {
+              const unsigned int iterations = solve_step(target, dt);
+              accept_step(dt);
+              const unsigned int n_changed = remesh();
+
+              State &s = *state;
+              s.time   = target;
+              s.step += 1;
+              s.n_newton += iterations;
+              if (iterations <= parameters.easy_newton_iterations)
+                s.dt = std::min(2.0 * dt, parameters.maximum_time_step);
+
+              // What the step reached.
+              const auto melt_fraction   = nodal_melt_fraction();
+              double     min_temperature = 1e300, max_temperature = -1e300,
+                     max_melt = 0.0, max_speed = 0.0, half_width = 0.0,
+                     height             = 0.0;
+              const bool bead_is_stream = scene->has_connection_zone();
+              for (unsigned int p = 0; p < s.cloud.size(); ++p)
+                {
+                  min_temperature = std::min(min_temperature, s.temperature[p]);
+                  max_temperature = std::max(max_temperature, s.temperature[p]);
+                  max_melt        = std::max(max_melt, melt_fraction[p]);
+                  max_speed = std::max(max_speed, s.cloud.velocity[p].norm());
+                  if (!bead_is_stream ||
+                      s.cloud.group[p] == remeshing::stream_group)
+                    {
+                      half_width = std::max(half_width, s.cloud.X[p][0]);
+                      height     = std::max(height, s.cloud.X[p][1]);
+                    }
+                }
+              auto &r = s.results;
+              if (max_temperature > r.peak_temperature)
+                {
+                  r.peak_temperature      = max_temperature;
+                  r.peak_temperature_time = s.time;
+                }
+              r.peak_melt_fraction = std::max(r.peak_melt_fraction, max_melt);
+              r.bead_half_width    = half_width;
+              r.bead_height        = height;
+              if (max_speed > parameters.stopped_speed)
+                s.has_moved = true;
+              if (s.has_moved && r.deposition_end_time < 0 &&
+                  max_speed <= parameters.stopped_speed)
+                r.deposition_end_time = s.time;
+              if (max_melt > 0.5)
+                s.has_melted = true;
+              if (s.has_melted && r.solidification_end_time < 0 &&
+                  max_melt < parameters.solidified_fraction)
+                {
+                  r.solidification_end_time           = s.time;
+                  r.temperature_at_solidification_end = max_temperature;
+                }
+
+              std::ostringstream row;
+              row << std::setprecision(10) << s.step << ',' << s.time << ','
+                  << dt << ',' << iterations << ',' << s.mesh.cells.size()
+                  << ',' << n_changed << ',' << s.cloud.size() << ','
+                  << s.n_rollbacks << ',' << min_temperature << ','
+                  << max_temperature << ',' << max_melt << ',' << max_speed
+                  << ',' << half_width << ',' << height << '\n';
+              s.csv_rows += row.str();
+              std::ofstream(csv_file, std::ios::app) << row.str();
+
+              if (std::abs(s.time - s.next_output_time) <= eps)
+                {
+                  ++s.output_index;
+                  s.next_output_time =
+                    std::min(s.next_output_time + parameters.output_interval,
+                             end);
+                  if (parameters.vtu_every > 0 &&
+                      s.output_index % parameters.vtu_every == 0)
+                    write_vtu();
+                  if (s.output_index % parameters.restart_every == 0)
+                    write_restart();
+                }
+
+              std::cout << "step " << std::setw(5) << s.step
+                        << "  t = " << std::scientific << std::setprecision(4)
+                        << s.time << "  dt = " << std::setprecision(3) << dt
+                        << std::defaultfloat << "  newton " << std::setw(2)
+                        << iterations << "  elements " << s.mesh.cells.size()
+                        << "  changed " << n_changed << std::setprecision(5)
+                        << "  max T = " << max_temperature
+                        << "  max melt = " << max_melt
+                        << "  max |v| = " << max_speed;
+              if (parameters.print_timing)
+                {
+                  const double elapsed =
+                    std::chrono::duration<double>(
+                      std::chrono::steady_clock::now() - wall_start)
+                      .count();
+                  const double done =
+                    (s.time - start_time) / (end - start_time);
+                  std::cout << "  " << std::fixed << std::setprecision(1)
+                            << 100.0 * s.time / end << "%  ETA "
+                            << format_duration(elapsed * (1.0 - done) /
+                                               std::max(done, 1e-12))
+                            << std::defaultfloat;
+                }
+              std::cout << std::endl;
+              good = *state;
+              ++steps_done;
+            }
+          catch (const solid::StepFailure &failure)
+            {
+              *state    = good;
+              state->dt = dt / 2.0;
+              ++state->n_rollbacks;
+              good = *state;
+              setup_system();
+              std::cout << std::defaultfloat << std::setprecision(8)
+                        << "step at t = " << target << " failed ("
+                        << failure.what()
+                        << "); retrying from t = " << state->time
+                        << " with dt = " << state->dt << std::endl;
+              if (state->dt < parameters.minimum_time_step)
+                {
+                  summarise("time step below the minimum");
+                  throw std::runtime_error(
+                    "the time step fell below the minimum time step " +
+                    std::to_string(parameters.minimum_time_step) +
+                    " at t = " + std::to_string(state->time) +
+                    "; the last output and the restart file in " +
+                    parameters.output_directory + " are kept");
+                }
+            }
+        }
+
+      summarise(state->time >= end - eps ? "end time reached"
+                                         : "stop after steps");
+      std::cout << std::setprecision(8) << "final time = " << summary.final_time
+                << "\npeak temperature = " << summary.peak_temperature
+                << " at t = " << summary.peak_temperature_time
+                << "\npeak melt fraction = " << summary.peak_melt_fraction
+                << "\nend of deposition stage: t = "
+                << summary.deposition_end_time
+                << "\nend of solidification stage: t = "
+                << summary.solidification_end_time
+                << ", max temperature then = "
+                << summary.temperature_at_solidification_end
+                << "\nbead half width = " << summary.bead_half_width
+                << ", height = " << summary.bead_height
+                << "\nsteps = " << summary.n_steps
+                << ", rollbacks = " << summary.n_rollbacks
+                << ", Newton iterations = " << summary.n_newton_iterations
+                << std::endl;
+      if (parameters.print_timing)
+        computing_timer.print_summary();
+      return summary;
+    }
+
+
+    void
+    DepositionPFEM::write_summary(const DepositionSummary &summary) const
+    {
+      const auto times =
+        computing_timer.get_summary_data(dealii::TimerOutput::total_wall_time);
+      auto time_of = [&](const std::string &section) {
+        const auto it = times.find(section);
+        return it == times.end() ? 0.0 : it->second;
+      };
+      std::ofstream out(parameters.output_directory + "/summary.json");
+      out << std::setprecision(12) << "{\n"
+          << "  \"completed\": " << (summary.completed ? "true" : "false")
+          << ",\n"
+          << "  \"stop_reason\": \"" << summary.stop_reason << "\",\n"
+          << "  \"final_time\": " << summary.final_time << ",\n"
+          << "  \"peak_temperature\": " << summary.peak_temperature << ",\n"
+          << "  \"peak_temperature_time\": " << summary.peak_temperature_time
+          << ",\n"
+          << "  \"peak_melt_fraction\": " << summary.peak_melt_fraction << ",\n"
+          << "  \"deposition_end_time\": " << summary.deposition_end_time
+          << ",\n"
+          << "  \"solidification_end_time\": "
+          << summary.solidification_end_time << ",\n"
+          << "  \"temperature_at_solidification_end\": "
+          << summary.temperature_at_solidification_end << ",\n"
+          << "  \"bead_half_width\": " << summary.bead_half_width << ",\n"
+          << "  \"bead_height\": " << summary.bead_height << ",\n"
+          << "  \"steps\": " << summary.n_steps << ",\n"
+          << "  \"rollbacks\": " << summary.n_rollbacks << ",\n"
+          << "  \"newton_iterations\": " << summary.n_newton_iterations << ",\n"
+          << "  \"steps_this_run\": " << summary.steps_this_run << ",\n"
+          << "  \"wall_time_seconds\": {\"time_loop\": "
+          << summary.loop_wall_time << ", \"assembly\": " << time_of("assembly")
+          << ", \"solve\": " << time_of("solve")
+          << ", \"remeshing\": " << time_of("remeshing")
+          << ", \"transfer\": " << time_of("transfer")
+          << ", \"output\": " << time_of("output") << "}\n"
+          << "}\n";
+    }
+
+
+    void
+    DepositionPFEM::write_restart() const
+    {
+      // Written to a temporary file and renamed, so that an interrupted
+      // write never destroys the previous restart file.
+      const std::string file = parameters.output_directory + "/restart.bin";
+      {
+        std::ofstream out(file + ".tmp", std::ios::binary);
+        write_binary(out, restart_magic);
+        visit_state(*state,
+                    [&](const auto &field) { write_binary(out, field); });
+        if (!out)
+          throw std::runtime_error("cannot write the restart file " + file);
+      }
+      std::rename((file + ".tmp").c_str(), file.c_str());
+    }
+
+
+    void
+    DepositionPFEM::read_restart()
+    {
+      const std::string file = parameters.output_directory + "/restart.bin";
+      std::ifstream     in(file, std::ios::binary);
+      std::uint64_t     magic = 0;
+      read_binary(in, magic);
+      if (!in || magic != restart_magic)
+        throw std::runtime_error("the file " + file +
+                                 " is not a ded_deposition restart file of "
+                                 "this version");
+      state = std::make_unique<State>();
+      visit_state(*state, [&](auto &field) { read_binary(in, field); });
+      if (!in)
+        throw std::runtime_error("the restart file " + file + " is truncated");
+      setup_system();
+    }
+  } // namespace deposition
+} // namespace surfin

@@ -1,0 +1,236 @@
+#include <surfin/base/input_error.h>
+#include <surfin/deposition/deposition_scene.h>
+
+#include <algorithm>
+
+namespace surfin
+{
+  namespace deposition
+  {
+    namespace
+    {
+      /// Tags of the one-element scene's points.
+      enum OneElementTag : std::uint8_t
+      {
+        ground = 1u << 1
+      };
+    } // namespace
+
+
+    void
+    OneElementScene::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("one element");
+      prm.declare_entry("width",
+                        "1.0",
+                        dealii::Patterns::Double(),
+                        "Length of the element's bottom edge (mm), on the "
+                        "ground.");
+      prm.declare_entry("height",
+                        "1.0",
+                        dealii::Patterns::Double(),
+                        "Length of the element's left edge (mm), on the "
+                        "symmetry line.");
+      prm.declare_entry("initial temperature",
+                        "1150",
+                        dealii::Patterns::Double(),
+                        "Initial temperature of the element (C); with the "
+                        "default source the element peaks near 2000 C = "
+                        "theta_mlt / 0.7, as in figure 5.2.");
+      prm.declare_entry("heat source",
+                        "50",
+                        dealii::Patterns::Double(0.0),
+                        "The volumetric heat source r_ext (W/mm^3) while "
+                        "heating (figure 5.2: max(r_ext) = 50 W/mm^3).");
+      prm.declare_entry("heating end time",
+                        "100",
+                        dealii::Patterns::Double(0.0),
+                        "The source acts on 0 <= t < this time (ms); "
+                        "figure 5.2 heats until t = 100 ms.");
+      prm.leave_subsection();
+    }
+
+
+    void
+    OneElementScene::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "scene/one element", [&]() {
+        width               = get_positive_double(prm, "width");
+        height              = get_positive_double(prm, "height");
+        initial_temperature = prm.get_double("initial temperature");
+        heat_source         = prm.get_double("heat source");
+        heating_end_time    = prm.get_double("heating end time");
+      });
+    }
+
+
+    void
+    OneElementScene::create_points(remeshing::PointCloud &cloud,
+                                   std::vector<double>   &temperature) const
+    {
+      cloud.add_point({0.0, 0.0}, ground | symmetry);
+      cloud.add_point({width, 0.0}, ground);
+      cloud.add_point({0.0, height}, symmetry);
+      // Baseplate material (and its heat loss coefficients).
+      cloud.group.assign(cloud.size(), remeshing::plate_group);
+      temperature.assign(cloud.size(), initial_temperature);
+    }
+
+
+    FieldCondition
+    OneElementScene::condition(const std::uint8_t tags) const
+    {
+      FieldCondition condition;
+      condition.fixed[0] = tags & symmetry;
+      condition.fixed[1] = tags & ground;
+      return condition;
+    }
+
+
+    materials::PartState
+    OneElementScene::part(const remeshing::ElementGroup) const
+    {
+      return {materials::PartState::InitialPhase::solid, initial_temperature};
+    }
+
+
+    bool
+    OneElementScene::loses_heat(const std::uint8_t tags_a,
+                                const std::uint8_t tags_b) const
+    {
+      // The hypotenuse: not both ends on the ground or on the symmetry line.
+      return !(tags_a & tags_b & (ground | symmetry));
+    }
+
+
+    double
+    OneElementScene::external_heat_source(const double start,
+                                          const double end) const
+    {
+      const double heated = std::clamp(heating_end_time, start, end) - start;
+      return heat_source * heated / (end - start);
+    }
+
+
+    void
+    EllipticalStreamScene::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("process");
+      ProcessParameters::declare_parameters(prm);
+      prm.leave_subsection();
+      prm.enter_subsection("geometry");
+      DepositionGeometry::declare_parameters(prm);
+      prm.leave_subsection();
+      prm.enter_subsection("temperatures");
+      prm.declare_entry("plate",
+                        "25",
+                        dealii::Patterns::Double(),
+                        "Initial temperature of the baseplate (C), also the "
+                        "temperature of the heat sink at its bottom (Table "
+                        "5.2).");
+      prm.declare_entry("stream",
+                        "1738",
+                        dealii::Patterns::Double(),
+                        "Initial temperature of the stream (C, Table 5.2).");
+      prm.leave_subsection();
+    }
+
+
+    void
+    EllipticalStreamScene::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "scene/process", [&]() {
+        process.parse_parameters(prm);
+      });
+      in_subsection(prm, "scene/geometry", [&]() {
+        geometry.parse_parameters(prm);
+      });
+      in_subsection(prm, "scene/temperatures", [&]() {
+        plate_temperature  = prm.get_double("plate");
+        stream_temperature = prm.get_double("stream");
+      });
+      // The stream's cross section (5.50) follows from the melt's density.
+      in_subsection(prm, "material/melt", [&]() {
+        melt_density = prm.get_double("density");
+      });
+    }
+
+
+    void
+    EllipticalStreamScene::create_points(remeshing::PointCloud &cloud,
+                                         std::vector<double> &temperature) const
+    {
+      const unsigned int n_plate =
+        create_deposition_points(geometry,
+                                 stream_cross_section(process, melt_density),
+                                 cloud);
+      temperature.assign(cloud.size(), stream_temperature);
+      std::fill_n(temperature.begin(), n_plate, plate_temperature);
+      for (unsigned int p = n_plate; p < cloud.size(); ++p)
+        cloud.velocity[p][1] = -process.beam_velocity;
+    }
+
+
+    FieldCondition
+    EllipticalStreamScene::condition(const std::uint8_t tags) const
+    {
+      FieldCondition condition;
+      if (tags & plate_bottom)
+        {
+          condition.fixed       = {{true, true, true}};
+          condition.temperature = plate_temperature;
+        }
+      condition.fixed[0] = condition.fixed[0] || (tags & symmetry);
+      return condition;
+    }
+
+
+    materials::PartState
+    EllipticalStreamScene::part(const remeshing::ElementGroup group) const
+    {
+      // The connection zone is stream material (Algorithm 3, line 4).
+      if (group == remeshing::ElementGroup::plate)
+        return {materials::PartState::InitialPhase::solid, plate_temperature};
+      return {materials::PartState::InitialPhase::melt, stream_temperature};
+    }
+
+
+    bool
+    EllipticalStreamScene::loses_heat(const std::uint8_t tags_a,
+                                      const std::uint8_t tags_b) const
+    {
+      return !(tags_a & tags_b & (symmetry | plate_bottom | plate_side));
+    }
+
+
+    void
+    declare_scene_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("scene");
+      prm.declare_entry("type",
+                        "elliptical stream",
+                        dealii::Patterns::Selection(
+                          "one element|elliptical stream"),
+                        "The scene: the one-element example of figure 5.2 or "
+                        "the elliptical stream on the baseplate of 5.3.4.");
+      OneElementScene::declare_parameters(prm);
+      EllipticalStreamScene::declare_parameters(prm);
+      prm.leave_subsection();
+    }
+
+
+    std::unique_ptr<DepositionScene>
+    create_scene(dealii::ParameterHandler &prm)
+    {
+      std::unique_ptr<DepositionScene> scene;
+      in_subsection(prm, "scene", [&]() {
+        if (prm.get("type") == "one element")
+          scene = std::make_unique<OneElementScene>();
+        else
+          scene = std::make_unique<EllipticalStreamScene>();
+      });
+      scene->parse_parameters(prm);
+      return scene;
+    }
+  } // namespace deposition
+} // namespace surfin

@@ -1,0 +1,2 @@
+set(TEST_TARGET ded_deposition)
+deal_ii_pickup_tests()
