@@ -2,7 +2,9 @@
 # Command (a) of README: install what is missing, build, run the main job
 # (both rubber-block benchmarks of thesis section 4.1.3, the elastoplastic Cook's membrane of
 # section 4.5.1, and the wear runover of section 3.4.1 on the flat tool and, shortened to its first
-# passover, on the 0 deg sinusoid) and plot the results.
+# passover, on the 0 deg sinusoid), the deposition of chapter 5 (the one-element example of
+# figure 5.2, and the elliptical stream of section 5.3.4 shortened to its impact) and plot the
+# results.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/contrib/install_dependencies.sh"
@@ -24,4 +26,11 @@ for scene in flat_tool_2d sinusoid_0deg_2d; do
   ./build/bin/wear_runover "parameter_files/wear_runover/$scene.prm" --output "output/$scene" "${extra[@]}"
   /usr/bin/python3 contrib/plotting/plot_wear.py "output/$scene"
 done
+echo "=== ded_deposition one_element ==="
+./build/bin/ded_deposition parameter_files/ded_deposition/one_element.prm --output output/one_element
+/usr/bin/python3 contrib/plotting/plot_deposition.py output/one_element
+echo "=== ded_deposition elliptical_stream (to t = 0.125 ms of 2000 ms) ==="
+./build/bin/ded_deposition parameter_files/ded_deposition/elliptical_stream.prm --output output/elliptical_stream \
+  --set "time/end time=0.125"
+/usr/bin/python3 contrib/plotting/plot_deposition.py output/elliptical_stream 0 0.8 -0.2 0.4
 echo "Results: output/<scene>/ (solution.pvd for ParaView, history.csv, history.png, summary.json)"

@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
-for application in asperity_shearing wear_runover; do
+for application in asperity_shearing wear_runover ded_deposition; do
   {
     echo "# $application parameters"
     echo

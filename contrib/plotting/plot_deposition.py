@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Plots of a ded_deposition run: the last VTU file's mesh coloured by the melt
-fraction and by the temperature (deposition.png), and the history of the
-smallest and largest temperature, the largest melt fraction, the fastest point and the
-bead's extent (history.png).
+fraction and by the temperature (deposition.png), the history of the smallest
+and largest temperature, the largest melt fraction, the fastest point and the
+bead's extent (history.png), and the bead outlines of up to eight output times
+(outlines.png, figure 5.8).
 
 Usage: plot_deposition.py OUTPUT_FOLDER [xmin xmax ymin ymax]"""
 import csv
@@ -55,6 +56,32 @@ def plot_fields(folder, window):
     fig.savefig(os.path.join(folder, "deposition.png"), dpi=100)
 
 
+def plot_outlines(folder):
+    with open(os.path.join(folder, "solution.pvd")) as pvd:
+        records = re.findall(r'timestep="([^"]+)"[^>]*file="solution-(\d+)\.vtu"', pvd.read())
+    records = [r for r in records if os.path.exists(os.path.join(folder, f"outline-{r[1]}.csv"))]
+    if not records:
+        return
+    chosen = records[:: max(1, len(records) // 8)][-8:]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for k, (time, index) in enumerate(chosen):
+        segments = {}
+        with open(os.path.join(folder, f"outline-{index}.csv")) as file:
+            for row in csv.DictReader(file):
+                segments.setdefault(row["segment"], []).append((float(row["x"]), float(row["y"])))
+        for s, segment in enumerate(segments.values()):
+            xs, ys = zip(*segment)
+            ax.plot(xs, ys, color=plt.cm.viridis(k / max(1, len(chosen) - 1)), lw=1,
+                    label=f"t = {float(time):.4g} ms" if s == 0 else None)
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "outlines.png"), dpi=100)
+
+
 def plot_history(folder):
     with open(os.path.join(folder, "history.csv")) as file:
         rows = list(csv.DictReader(file))
@@ -87,4 +114,5 @@ if __name__ == "__main__":
     window = [float(v) for v in sys.argv[2:6]] if len(sys.argv) == 6 else None
     plot_fields(sys.argv[1], window)
     plot_history(sys.argv[1])
-    print("wrote", os.path.join(sys.argv[1], "deposition.png"), "and history.png")
+    plot_outlines(sys.argv[1])
+    print("wrote", os.path.join(sys.argv[1], "deposition.png"), "history.png and outlines.png")

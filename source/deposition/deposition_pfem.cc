@@ -26,6 +26,7 @@ namespace surfin
   namespace deposition
   {
     using dealii::types::global_dof_index;
+    using remeshing::Point2;
     using solid::StepFailure;
     constexpr global_dof_index invalid_dof = dealii::numbers::invalid_dof_index;
     /// Unknowns per point: u_x, u_y, theta.
@@ -133,7 +134,7 @@ namespace surfin
     {
       state       = std::make_unique<State>();
       auto &cloud = state->cloud;
-      scene->create_points(cloud, state->temperature);
+      scene->create_points(cloud);
 
       // The Delaunay mesh of the seed points gives d_avg of (2.54) for the
       // first alpha shape.
@@ -207,7 +208,7 @@ namespace surfin
         if (point_dofs[p][0] != invalid_dof)
           {
             solution[point_dofs[p][temperature_component]] =
-              state->temperature[p];
+              state->cloud.temperature[p];
             for (unsigned int c = 0; c < 2; ++c)
               velocity[point_dofs[p][c]] = cloud.velocity[p][c];
           }
@@ -439,6 +440,10 @@ namespace surfin
                                 updated.begin() + k * quadrature.size());
       });
 
+      if (parameters.elastic_reference)
+        for (auto &h : updated)
+          h = solid::elastic_reference(h);
+
       auto &cloud = s.cloud;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (point_dofs[p][0] != invalid_dof)
@@ -450,7 +455,8 @@ namespace surfin
                 cloud.u[p][c] += delta;
                 cloud.velocity[p][c] = delta / dt;
               }
-            s.temperature[p] = solution[point_dofs[p][temperature_component]];
+            s.cloud.temperature[p] =
+              solution[point_dofs[p][temperature_component]];
           }
 
       if (!parameters.remesh)
@@ -472,28 +478,47 @@ namespace surfin
     }
 
 
-    unsigned int
+    DepositionPFEM::RemeshStatistics
     DepositionPFEM::remesh()
     {
-      auto &s     = *state;
-      auto &cloud = s.cloud;
+      auto            &s     = *state;
+      auto            &cloud = s.cloud;
+      RemeshStatistics statistics;
       if (!parameters.remesh)
         {
           // The same cells on the moved points.
           cell_geometry.reinit(fe, quadrature, cloud.X, s.mesh.cells);
           initialise_solution();
-          return 0;
+          return statistics;
         }
 
       std::vector<unsigned int> kept_cell_origin;
-      unsigned int              n_changed = 0;
       {
         dealii::TimerOutput::Scope timer(computing_timer, "remeshing");
         cloud.d_avg = remeshing::average_neighbour_distance(cloud.X, s.mesh);
+
+        // Point insertion and removal (Algorithm 1) on the previous mesh;
+        // the melt has no plastic strain.
+        std::vector<std::array<unsigned int, 2>> constrained_edges =
+          s.mesh.boundary_edges;
+        std::vector<unsigned int> new_index;
+        if (parameters.point_adaptivity.enable)
+          {
+            auto result =
+              remeshing::adapt_points(cloud,
+                                      s.mesh,
+                                      std::vector<double>(cloud.size(), 0.0),
+                                      parameters.point_adaptivity);
+            statistics.n_inserted = result.n_inserted();
+            statistics.n_removed  = result.n_removed();
+            constrained_edges     = std::move(result.boundary_edges);
+            new_index             = std::move(result.new_index);
+          }
+
         remeshing::Mesh mesh;
         try
           {
-            mesh = generate_mesh(s.mesh.boundary_edges);
+            mesh = generate_mesh(constrained_edges);
           }
         catch (const std::exception &error)
           {
@@ -503,42 +528,17 @@ namespace surfin
         if (mesh.cells.empty())
           throw StepFailure("the alpha shape rejects every triangle");
 
-        // Cells of the previous mesh kept by the new one (both canonical
-        // and sorted: one merging pass) keep their quadrature points.
-        kept_cell_origin.assign(mesh.cells.size(),
-                                dealii::numbers::invalid_unsigned_int);
-        unsigned int old = 0;
-        for (unsigned int c = 0; c < mesh.cells.size(); ++c)
-          {
-            while (old < s.mesh.cells.size() &&
-                   s.mesh.cells[old] < mesh.cells[c])
-              ++old;
-            if (old < s.mesh.cells.size() && s.mesh.cells[old] == mesh.cells[c])
-              kept_cell_origin[c] = old;
-            else
-              ++n_changed;
-          }
+        // Cells of the previous mesh that the new one keeps keep their
+        // quadrature points.
+        kept_cell_origin =
+          remeshing::previous_cell_indices(s.mesh, new_index, mesh);
+        statistics.n_changed_cells =
+          std::count(kept_cell_origin.begin(),
+                     kept_cell_origin.end(),
+                     dealii::numbers::invalid_unsigned_int);
 
         // Points the alpha shape left without a cell leave the body.
-        std::vector<bool> used(cloud.size(), false);
-        for (const auto &cell : mesh.cells)
-          for (const unsigned int p : cell)
-            used[p] = true;
-        if (std::find(used.begin(), used.end(), false) != used.end())
-          {
-            const auto          new_index = cloud.compact(used);
-            std::vector<double> temperature;
-            for (unsigned int p = 0; p < used.size(); ++p)
-              if (used[p])
-                temperature.push_back(s.temperature[p]);
-            s.temperature = std::move(temperature);
-            for (auto &cell : mesh.cells)
-              for (auto &p : cell)
-                p = new_index[p];
-            for (auto &edge : mesh.boundary_edges)
-              for (auto &p : edge)
-                p = new_index[p];
-          }
+        remeshing::remove_unused_points(cloud, mesh);
         s.mesh = std::move(mesh);
         setup_system();
       }
@@ -567,7 +567,92 @@ namespace surfin
           if (!(determinant(s.history[q].F_history) > 0))
             throw StepFailure("the transferred history has det F <= 0");
         }
-      return n_changed;
+      return statistics;
+    }
+
+
+    std::vector<std::vector<unsigned int>>
+    DepositionPFEM::bead_outline() const
+    {
+      const auto &mesh  = state->mesh;
+      const auto &cloud = state->cloud;
+      // A free-surface edge (one that exchanges heat: not on the symmetry
+      // line or a cut) with a stream point.
+      const auto is_bead_surface = [&](const std::array<unsigned int, 2> &e) {
+        return scene->loses_heat(cloud.boundary_tags[e[0]],
+                                 cloud.boundary_tags[e[1]]) &&
+               (cloud.group[e[0]] == remeshing::stream_group ||
+                cloud.group[e[1]] == remeshing::stream_group);
+      };
+      std::vector<std::vector<unsigned int>> segments;
+      for (unsigned int loop = 0; loop + 1 < mesh.loop_starts.size(); ++loop)
+        {
+          const unsigned int begin = mesh.loop_starts[loop],
+                             n     = mesh.loop_starts[loop + 1] - begin;
+          // Start the walk after an edge that is not bead surface, so that
+          // no run is cut at the loop's first edge.
+          unsigned int start = 0;
+          for (unsigned int k = 0; k < n; ++k)
+            if (!is_bead_surface(mesh.boundary_edges[begin + k]))
+              {
+                start = (k + 1) % n;
+                break;
+              }
+          std::vector<unsigned int> run;
+          for (unsigned int k = 0; k < n; ++k)
+            {
+              const auto &edge = mesh.boundary_edges[begin + (start + k) % n];
+              if (is_bead_surface(edge))
+                {
+                  if (run.empty())
+                    run.push_back(edge[0]);
+                  run.push_back(edge[1]);
+                }
+              else if (!run.empty())
+                {
+                  segments.push_back(run);
+                  run.clear();
+                }
+            }
+          if (!run.empty())
+            segments.push_back(run);
+        }
+      return segments;
+    }
+
+
+    double
+    DepositionPFEM::bead_wetting_angle() const
+    {
+      const auto &X     = state->cloud.X;
+      const auto &group = state->cloud.group;
+      for (const auto &run : bead_outline())
+        {
+          // The contact line: a plate point followed by the bead surface.
+          if (run.size() < 2 || group[run[0]] != remeshing::plate_group)
+            continue;
+          const Point2 &a = X[run[0]];
+          for (unsigned int k = 1; k < run.size(); ++k)
+            {
+              const dealii::Tensor<1, 2> chord = X[run[k]] - a;
+              if (chord.norm() >= parameters.wetting_chord)
+                return std::atan2(chord[1], -chord[0]) * 180.0 / M_PI;
+            }
+        }
+      return -1.0;
+    }
+
+
+    void
+    DepositionPFEM::write_outline(const std::string &file) const
+    {
+      std::ofstream out(file);
+      out << "segment,x,y\n" << std::setprecision(10);
+      const auto segments = bead_outline();
+      for (unsigned int k = 0; k < segments.size(); ++k)
+        for (const unsigned int p : segments[k])
+          out << k << ',' << state->cloud.X[p][0] << ',' << state->cloud.X[p][1]
+              << '\n';
     }
 
 
@@ -575,11 +660,11 @@ namespace surfin
     DepositionPFEM::nodal_melt_fraction() const
     {
       const materials::PartState any_part;
-      std::vector<double>        fraction(state->temperature.size());
+      std::vector<double>        fraction(state->cloud.temperature.size());
       for (std::size_t p = 0; p < fraction.size(); ++p)
         fraction[p] = element.law()
-                        .caloric_response(state->temperature[p],
-                                          state->temperature[p],
+                        .caloric_response(state->cloud.temperature[p],
+                                          state->cloud.temperature[p],
                                           1.0,
                                           any_part)
                         .melt_fraction;
@@ -615,7 +700,7 @@ namespace surfin
               for (unsigned int c = 0; c < 2; ++c)
                 nodal[cell->vertex_dof_index(v, c)] = cloud.u[p][c];
               nodal[cell->vertex_dof_index(v, temperature_component)] =
-                s.temperature[p];
+                s.cloud.temperature[p];
               cell_melt_fraction[k] += melt_fraction[p] / 3.0;
             }
           cell_group[k] = static_cast<double>(
@@ -651,6 +736,13 @@ namespace surfin
            << ".vtu";
       std::ofstream file(parameters.output_directory + "/" + name.str());
       data_out.write_vtu(file);
+      if (scene->has_connection_zone())
+        {
+          std::ostringstream outline;
+          outline << parameters.output_directory << "/outline-" << std::setw(5)
+                  << std::setfill('0') << s.output_index << ".csv";
+          write_outline(outline.str());
+        }
       s.vtu_records.emplace_back(s.time, name.str());
       std::ofstream pvd(parameters.output_directory + "/solution.pvd");
       dealii::DataOutBase::write_pvd_record(pvd, s.vtu_records);

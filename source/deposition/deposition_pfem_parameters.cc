@@ -64,6 +64,14 @@ namespace surfin
                           "Time between outputs (VTU, restart file); steps "
                           "end on the output times. Must be in (0, end "
                           "time].");
+        prm.declare_entry(
+          "output interval changes",
+          "",
+          Patterns::Map(Patterns::Double(0), Patterns::Double(0)),
+          "Later output intervals as 'from time: interval, ...' (ms, "
+          "increasing times), e.g. '1: 0.5, 50: 10': the deposition stage "
+          "needs fine outputs, the hours of cooling coarse ones (and steps "
+          "end on output times, so this also caps dt).");
         prm.declare_entry("initial time step",
                           "1e-3",
                           Patterns::Double(),
@@ -148,15 +156,38 @@ namespace surfin
         prm.enter_subsection("connection zone");
         remeshing::ConnectionZoneParameters::declare_parameters(prm);
         prm.leave_subsection();
+        prm.enter_subsection("point adaptivity");
+        remeshing::PointAdaptivityParameters::declare_parameters(prm);
+        prm.leave_subsection();
       }
       prm.leave_subsection();
 
       prm.enter_subsection("transfer");
-      transfer::TransferParameters::declare_parameters(prm);
+      {
+        transfer::TransferParameters::declare_parameters(prm);
+        prm.declare_entry(
+          "elastic reference",
+          "true",
+          Patterns::Bool(),
+          "Re-reference the history of every quadrature point after each "
+          "step to its elastic state (F_n = b_e^(1/2), C_v = I, "
+          "solid::elastic_reference()): same stress, but what is "
+          "transferred stays near the identity in the flowing melt. false "
+          "keeps the accumulated F_n and C_v of the thesis, whose separate "
+          "interpolation fails in the reference case (doc/ded_deposition.md).");
+      }
       prm.leave_subsection();
 
       prm.enter_subsection("results");
       {
+        prm.declare_entry("wetting chord",
+                          "0.05",
+                          Patterns::Double(0),
+                          "Length (mm) of the chord along the bead surface "
+                          "from the contact line whose angle with the plate "
+                          "is reported as the wetting angle (a few seeds, so "
+                          "that the connection elements at the contact line "
+                          "do not decide it).");
         prm.declare_entry("stopped speed",
                           "1e-3",
                           Patterns::Double(0),
@@ -237,6 +268,23 @@ namespace surfin
         require_parameter(output_interval <= end_time,
                           "output interval",
                           "must not exceed the end time");
+        output_interval_changes.clear();
+        for (const std::string &entry : dealii::Utilities::split_string_list(
+               prm.get("output interval changes")))
+          {
+            const auto pair = dealii::Utilities::split_string_list(entry, ':');
+            output_interval_changes.emplace_back(
+              dealii::Utilities::string_to_double(pair[0]),
+              dealii::Utilities::string_to_double(pair[1]));
+            require_parameter(
+              output_interval_changes.back().second > 0 &&
+                (output_interval_changes.size() == 1 ||
+                 output_interval_changes.back().first >
+                   output_interval_changes[output_interval_changes.size() - 2]
+                     .first),
+              "output interval changes",
+              "needs intervals > 0 at increasing times");
+          }
         require_parameter(minimum_time_step <= initial_time_step &&
                             initial_time_step <= maximum_time_step,
                           "initial time step",
@@ -257,9 +305,20 @@ namespace surfin
         in_subsection(prm, "connection zone", [&]() {
           connection.parse_parameters(prm);
         });
+        in_subsection(prm, "point adaptivity", [&]() {
+          point_adaptivity.parse_parameters(prm);
+        });
+        require_parameter(!point_adaptivity.enable || remesh,
+                          "point adaptivity/enable",
+                          "is true, but points are only inserted and removed "
+                          "with remesh = true");
       });
-      in_subsection(prm, "transfer", [&]() { transfer.parse_parameters(prm); });
+      in_subsection(prm, "transfer", [&]() {
+        transfer.parse_parameters(prm);
+        elastic_reference = prm.get_bool("elastic reference");
+      });
       in_subsection(prm, "results", [&]() {
+        wetting_chord       = get_positive_double(prm, "wetting chord");
         stopped_speed       = get_positive_double(prm, "stopped speed");
         solidified_fraction = get_positive_double(prm, "solidified fraction");
       });
@@ -272,6 +331,16 @@ namespace surfin
         resume        = prm.get_bool("resume");
         restart_every = prm.get_integer("every");
       });
+    }
+
+    double
+    DepositionParameters::output_interval_at(const double time) const
+    {
+      double interval = output_interval;
+      for (const auto &[from, later_interval] : output_interval_changes)
+        if (time >= from)
+          interval = later_interval;
+      return interval;
     }
   } // namespace deposition
 } // namespace surfin

@@ -24,10 +24,10 @@ namespace surfin
       const std::string csv_header =
         "step,time,dt,newton_iterations,n_elements,n_changed_elements,"
         "n_points,n_rollbacks,min_temperature,max_temperature,"
-        "max_melt_fraction,max_speed,"
-        "bead_half_width,bead_height\n";
+        "max_melt_fraction,max_speed,bead_half_width,bead_height,"
+        "wetting_angle,n_points_inserted,n_points_removed\n";
 
-      constexpr std::uint64_t restart_magic = 0x73757266444544'01ull;
+      constexpr std::uint64_t restart_magic = 0x73757266444544'02ull;
 
       /// Every field of the run state, in restart-file order.
       template <typename StateType, typename Visitor>
@@ -49,15 +49,18 @@ namespace surfin
         field(s.results.deposition_end_time);
         field(s.results.solidification_end_time);
         field(s.results.temperature_at_solidification_end);
+        field(s.results.bead_half_width);
+        field(s.results.bead_height);
+        field(s.results.wetting_angle);
         field(s.cloud.X);
         field(s.cloud.u);
         field(s.cloud.velocity);
         field(s.cloud.d_avg);
         field(s.cloud.phi);
+        field(s.cloud.temperature);
         field(s.cloud.reference_nodal_force);
         field(s.cloud.boundary_tags);
         field(s.cloud.group);
-        field(s.temperature);
         field(s.mesh.cells);
         field(s.mesh.boundary_edges);
         field(s.mesh.loop_starts);
@@ -146,7 +149,8 @@ namespace surfin
             {
               const unsigned int iterations = solve_step(target, dt);
               accept_step(dt);
-              const unsigned int n_changed = remesh();
+              const RemeshStatistics remeshed  = remesh();
+              const unsigned int     n_changed = remeshed.n_changed_cells;
 
               State &s = *state;
               s.time   = target;
@@ -163,9 +167,11 @@ namespace surfin
               const bool bead_is_stream = scene->has_connection_zone();
               for (unsigned int p = 0; p < s.cloud.size(); ++p)
                 {
-                  min_temperature = std::min(min_temperature, s.temperature[p]);
-                  max_temperature = std::max(max_temperature, s.temperature[p]);
-                  max_melt        = std::max(max_melt, melt_fraction[p]);
+                  min_temperature =
+                    std::min(min_temperature, s.cloud.temperature[p]);
+                  max_temperature =
+                    std::max(max_temperature, s.cloud.temperature[p]);
+                  max_melt  = std::max(max_melt, melt_fraction[p]);
                   max_speed = std::max(max_speed, s.cloud.velocity[p].norm());
                   if (!bead_is_stream ||
                       s.cloud.group[p] == remeshing::stream_group)
@@ -183,6 +189,8 @@ namespace surfin
               r.peak_melt_fraction = std::max(r.peak_melt_fraction, max_melt);
               r.bead_half_width    = half_width;
               r.bead_height        = height;
+              if (scene->has_connection_zone())
+                r.wetting_angle = bead_wetting_angle();
               if (max_speed > parameters.stopped_speed)
                 s.has_moved = true;
               if (s.has_moved && r.deposition_end_time < 0 &&
@@ -203,7 +211,9 @@ namespace surfin
                   << ',' << n_changed << ',' << s.cloud.size() << ','
                   << s.n_rollbacks << ',' << min_temperature << ','
                   << max_temperature << ',' << max_melt << ',' << max_speed
-                  << ',' << half_width << ',' << height << '\n';
+                  << ',' << half_width << ',' << height << ','
+                  << r.wetting_angle << ',' << remeshed.n_inserted << ','
+                  << remeshed.n_removed << '\n';
               s.csv_rows += row.str();
               std::ofstream(csv_file, std::ios::app) << row.str();
 
@@ -211,7 +221,8 @@ namespace surfin
                 {
                   ++s.output_index;
                   s.next_output_time =
-                    std::min(s.next_output_time + parameters.output_interval,
+                    std::min(s.next_output_time +
+                               parameters.output_interval_at(s.time),
                              end);
                   if (parameters.vtu_every > 0 &&
                       s.output_index % parameters.vtu_every == 0)
@@ -225,7 +236,11 @@ namespace surfin
                         << s.time << "  dt = " << std::setprecision(3) << dt
                         << std::defaultfloat << "  newton " << std::setw(2)
                         << iterations << "  elements " << s.mesh.cells.size()
-                        << "  changed " << n_changed << std::setprecision(5)
+                        << "  changed " << n_changed;
+              if (parameters.point_adaptivity.enable)
+                std::cout << "  points +" << remeshed.n_inserted << " -"
+                          << remeshed.n_removed;
+              std::cout << std::setprecision(5)
                         << "  max T = " << max_temperature
                         << "  max melt = " << max_melt
                         << "  max |v| = " << max_speed;
@@ -286,6 +301,7 @@ namespace surfin
                 << summary.temperature_at_solidification_end
                 << "\nbead half width = " << summary.bead_half_width
                 << ", height = " << summary.bead_height
+                << ", wetting angle = " << summary.wetting_angle
                 << "\nsteps = " << summary.n_steps
                 << ", rollbacks = " << summary.n_rollbacks
                 << ", Newton iterations = " << summary.n_newton_iterations
@@ -323,6 +339,7 @@ namespace surfin
           << summary.temperature_at_solidification_end << ",\n"
           << "  \"bead_half_width\": " << summary.bead_half_width << ",\n"
           << "  \"bead_height\": " << summary.bead_height << ",\n"
+          << "  \"wetting_angle_degrees\": " << summary.wetting_angle << ",\n"
           << "  \"steps\": " << summary.n_steps << ",\n"
           << "  \"rollbacks\": " << summary.n_rollbacks << ",\n"
           << "  \"newton_iterations\": " << summary.n_newton_iterations << ",\n"
@@ -340,18 +357,13 @@ namespace surfin
     void
     DepositionPFEM::write_restart() const
     {
-      // Written to a temporary file and renamed, so that an interrupted
-      // write never destroys the previous restart file.
-      const std::string file = parameters.output_directory + "/restart.bin";
-      {
-        std::ofstream out(file + ".tmp", std::ios::binary);
-        write_binary(out, restart_magic);
-        visit_state(*state,
-                    [&](const auto &field) { write_binary(out, field); });
-        if (!out)
-          throw std::runtime_error("cannot write the restart file " + file);
-      }
-      std::rename((file + ".tmp").c_str(), file.c_str());
+      base::write_restart_file(parameters.output_directory + "/restart.bin",
+                               restart_magic,
+                               [&](std::ostream &out) {
+                                 visit_state(*state, [&](const auto &field) {
+                                   write_binary(out, field);
+                                 });
+                               });
     }
 
 
@@ -359,13 +371,8 @@ namespace surfin
     DepositionPFEM::read_restart()
     {
       const std::string file = parameters.output_directory + "/restart.bin";
-      std::ifstream     in(file, std::ios::binary);
-      std::uint64_t     magic = 0;
-      read_binary(in, magic);
-      if (!in || magic != restart_magic)
-        throw std::runtime_error("the file " + file +
-                                 " is not a ded_deposition restart file of "
-                                 "this version");
+      std::ifstream     in =
+        base::open_restart_file(file, restart_magic, "ded_deposition");
       state = std::make_unique<State>();
       visit_state(*state, [&](auto &field) { read_binary(in, field); });
       if (!in)

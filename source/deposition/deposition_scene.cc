@@ -65,15 +65,14 @@ namespace surfin
 
 
     void
-    OneElementScene::create_points(remeshing::PointCloud &cloud,
-                                   std::vector<double>   &temperature) const
+    OneElementScene::create_points(remeshing::PointCloud &cloud) const
     {
       cloud.add_point({0.0, 0.0}, ground | symmetry);
       cloud.add_point({width, 0.0}, ground);
       cloud.add_point({0.0, height}, symmetry);
       // Baseplate material (and its heat loss coefficients).
       cloud.group.assign(cloud.size(), remeshing::plate_group);
-      temperature.assign(cloud.size(), initial_temperature);
+      cloud.temperature.assign(cloud.size(), initial_temperature);
     }
 
 
@@ -157,15 +156,14 @@ namespace surfin
 
 
     void
-    EllipticalStreamScene::create_points(remeshing::PointCloud &cloud,
-                                         std::vector<double> &temperature) const
+    EllipticalStreamScene::create_points(remeshing::PointCloud &cloud) const
     {
       const unsigned int n_plate =
         create_deposition_points(geometry,
                                  stream_cross_section(process, melt_density),
                                  cloud);
-      temperature.assign(cloud.size(), stream_temperature);
-      std::fill_n(temperature.begin(), n_plate, plate_temperature);
+      cloud.temperature.assign(cloud.size(), stream_temperature);
+      std::fill_n(cloud.temperature.begin(), n_plate, plate_temperature);
       for (unsigned int p = n_plate; p < cloud.size(); ++p)
         cloud.velocity[p][1] = -process.beam_velocity;
     }

@@ -700,6 +700,7 @@ namespace surfin
               adapted.velocity[i]    = cloud.velocity[old];
               adapted.d_avg[i]       = cloud.d_avg[old];
               adapted.phi[i]         = cloud.phi[old];
+              adapted.temperature[i] = cloud.temperature[old];
               adapted.reference_nodal_force[i] =
                 cloud.reference_nodal_force[old] + force_added[old];
               adapted.boundary_tags[i] = cloud.boundary_tags[old];
@@ -708,7 +709,7 @@ namespace surfin
             }
           Point2  x;
           Vector2 u, velocity;
-          double  d_avg = 0., phi = 0.;
+          double  d_avg = 0., phi = 0., temperature = 0.;
           for (unsigned int k = 0; k < p.n_parents; ++k)
             {
               const unsigned int old = p.parent[k];
@@ -718,12 +719,14 @@ namespace surfin
               velocity += w * cloud.velocity[old];
               d_avg += w * cloud.d_avg[old];
               phi += w * cloud.phi[old];
+              temperature += w * cloud.temperature[old];
             }
           adapted.X[i]                     = x;
           adapted.u[i]                     = u;
           adapted.velocity[i]              = velocity;
           adapted.d_avg[i]                 = d_avg;
           adapted.phi[i]                   = phi;
+          adapted.temperature[i]           = temperature;
           adapted.reference_nodal_force[i] = inserted_force[i - n_kept];
           adapted.boundary_tags[i]         = inserted_tags[i - n_kept];
           adapted.group[i]                 = cloud.group[p.parent[0]];

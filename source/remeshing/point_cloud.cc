@@ -98,6 +98,7 @@ namespace surfin
       d_avg.resize(n, 0.);
       // New points are undeformed.
       phi.resize(n, 1.);
+      temperature.resize(n, 0.);
       reference_nodal_force.resize(n);
       boundary_tags.resize(n, 0);
       group.resize(n, 0);
@@ -132,6 +133,7 @@ namespace surfin
             velocity[n_kept]              = velocity[i];
             d_avg[n_kept]                 = d_avg[i];
             phi[n_kept]                   = phi[i];
+            temperature[n_kept]           = temperature[i];
             reference_nodal_force[n_kept] = reference_nodal_force[i];
             boundary_tags[n_kept]         = boundary_tags[i];
             group[n_kept]                 = group[i];
@@ -140,6 +142,62 @@ namespace surfin
           }
       resize(n_kept);
       return new_index;
+    }
+
+
+    bool
+    remove_unused_points(PointCloud &cloud, Mesh &mesh)
+    {
+      std::vector<bool> used(cloud.size(), false);
+      for (const auto &cell : mesh.cells)
+        for (const unsigned int p : cell)
+          used[p] = true;
+      if (std::find(used.begin(), used.end(), false) == used.end())
+        return false;
+      const auto new_index = cloud.compact(used);
+      for (auto &cell : mesh.cells)
+        for (auto &p : cell)
+          p = new_index[p];
+      for (auto &edge : mesh.boundary_edges)
+        for (auto &p : edge)
+          p = new_index[p];
+      return true;
+    }
+
+
+    std::vector<unsigned int>
+    previous_cell_indices(const Mesh                      &previous,
+                          const std::vector<unsigned int> &new_index,
+                          const Mesh                      &mesh)
+    {
+      constexpr unsigned int invalid = dealii::numbers::invalid_unsigned_int;
+      std::vector<std::pair<std::array<unsigned int, 3>, unsigned int>>
+        old_cells;
+      old_cells.reserve(previous.cells.size());
+      for (unsigned int c = 0; c < previous.cells.size(); ++c)
+        {
+          std::array<unsigned int, 3> mapped = previous.cells[c];
+          bool                        kept   = true;
+          if (!new_index.empty())
+            for (auto &p : mapped)
+              {
+                p    = new_index[p];
+                kept = kept && p != invalid;
+              }
+          if (kept)
+            old_cells.emplace_back(mapped, c);
+        }
+      // Both lists are sorted: one merging pass.
+      std::vector<unsigned int> origin(mesh.cells.size(), invalid);
+      auto                      old = old_cells.begin();
+      for (unsigned int c = 0; c < mesh.cells.size(); ++c)
+        {
+          while (old != old_cells.end() && old->first < mesh.cells[c])
+            ++old;
+          if (old != old_cells.end() && old->first == mesh.cells[c])
+            origin[c] = old->second;
+        }
+      return origin;
     }
 
 

@@ -1051,42 +1051,22 @@ namespace surfin
               remeshing::average_neighbour_distance(cloud.X, s.mesh);
 
             // Point insertion and removal (Algorithm 1) on the previous
-            // mesh; the previous cells in the new numbering with their
-            // index, to find the kept ones.
+            // mesh.
             std::vector<std::array<unsigned int, 2>> constrained_edges =
               s.mesh.boundary_edges;
-            std::vector<std::pair<std::array<unsigned int, 3>, unsigned int>>
-              old_cells;
+            std::vector<unsigned int> new_index;
             if (parameters.point_adaptivity.enable)
               {
-                const auto result =
+                auto result =
                   remeshing::adapt_points(cloud,
                                           s.mesh,
                                           nodal_plastic_strain(),
                                           parameters.point_adaptivity);
                 statistics.n_inserted = result.n_inserted();
                 statistics.n_removed  = result.n_removed();
-                constrained_edges     = result.boundary_edges;
-                // Kept points keep their order, so mapped cells stay
-                // canonical and sorted.
-                for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
-                  {
-                    std::array<unsigned int, 3> mapped;
-                    bool                        kept = true;
-                    for (unsigned int v = 0; v < 3; ++v)
-                      {
-                        mapped[v] = result.new_index[s.mesh.cells[c][v]];
-                        kept      = kept && mapped[v] !=
-                                         dealii::numbers::invalid_unsigned_int;
-                      }
-                    if (kept)
-                      old_cells.emplace_back(mapped, c);
-                  }
+                constrained_edges     = std::move(result.boundary_edges);
+                new_index             = std::move(result.new_index);
               }
-            else
-              // Canonical meshes are sorted.
-              for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
-                old_cells.emplace_back(s.mesh.cells[c], c);
 
             remeshing::Mesh mesh;
             try
@@ -1107,38 +1087,16 @@ namespace surfin
             if (mesh.cells.empty())
               throw StepFailure("the alpha shape rejects every triangle");
 
-            kept_cell_origin.assign(mesh.cells.size(),
-                                    dealii::numbers::invalid_unsigned_int);
-            // Both lists are sorted: one merging pass.
-            auto old = old_cells.begin();
-            for (unsigned int c = 0; c < mesh.cells.size(); ++c)
-              {
-                while (old != old_cells.end() && old->first < mesh.cells[c])
-                  ++old;
-                if (old != old_cells.end() && old->first == mesh.cells[c])
-                  kept_cell_origin[c] = old->second;
-                else
-                  ++statistics.n_changed_cells;
-              }
+            kept_cell_origin =
+              remeshing::previous_cell_indices(s.mesh, new_index, mesh);
+            statistics.n_changed_cells =
+              std::count(kept_cell_origin.begin(),
+                         kept_cell_origin.end(),
+                         dealii::numbers::invalid_unsigned_int);
 
             // Points the alpha shape left without a cell leave the body.
-            std::vector<bool> used(cloud.size(), false);
-            for (const auto &cell : mesh.cells)
-              for (const unsigned int p : cell)
-                used[p] = true;
-            const bool compacted =
-              std::find(used.begin(), used.end(), false) != used.end();
-            if (compacted)
-              {
-                const auto new_index = cloud.compact(used);
-                for (auto &cell : mesh.cells)
-                  for (auto &p : cell)
-                    p = new_index[p];
-                for (auto &edge : mesh.boundary_edges)
-                  for (auto &p : edge)
-                    p = new_index[p];
-              }
-            same_cells = !compacted && statistics.n_inserted == 0 &&
+            const bool compacted = remeshing::remove_unused_points(cloud, mesh);
+            same_cells           = !compacted && statistics.n_inserted == 0 &&
                          statistics.n_removed == 0 &&
                          mesh.cells == s.mesh.cells;
             s.mesh = std::move(mesh);

@@ -27,8 +27,8 @@ namespace surfin
 
       // Bumped whenever the layout of the state changes (0002: plastic
       // history per quadrature point; 0003: the solver history after the
-      // state).
-      constexpr std::uint64_t restart_magic = 0x73757266696e0003ull;
+      // state; 0004: the points' temperature).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0004ull;
     } // namespace
 
 
@@ -306,6 +306,7 @@ namespace surfin
         field(s.cloud.velocity);
         field(s.cloud.d_avg);
         field(s.cloud.phi);
+        field(s.cloud.temperature);
         field(s.cloud.reference_nodal_force);
         field(s.cloud.boundary_tags);
         field(s.cloud.group);
@@ -325,32 +326,27 @@ namespace surfin
     void
     PFEMSolid::write_restart(const bool with_solver_history) const
     {
-      // Written to a temporary file and renamed, so that an interrupted
-      // write never destroys the previous restart file.
-      const std::string file = parameters.output_directory + "/restart.bin";
-      {
-        std::ofstream out(file + ".tmp", std::ios::binary);
-        write_binary(out, restart_magic);
-        visit_state(*state,
-                    [&](const auto &field) { write_binary(out, field); });
-        // The solver history: the rates of the last step, the points
-        // remeshed since the factorisation and the factorised matrix.
-        write_binary(out, static_cast<std::uint8_t>(with_solver_history));
-        if (with_solver_history)
-          {
-            write_binary(out, quadratic_rate);
-            write_binary(
-              out,
-              std::vector<std::uint8_t>(remeshed_since_factorisation.begin(),
-                                        remeshed_since_factorisation.end()));
-            write_binary(out, static_cast<std::uint8_t>(tangent_lu_valid));
-            if (tangent_lu_valid)
-              tangent_lu.write(out);
-          }
-        if (!out)
-          throw std::runtime_error("cannot write the restart file " + file);
-      }
-      std::rename((file + ".tmp").c_str(), file.c_str());
+      base::write_restart_file(
+        parameters.output_directory + "/restart.bin",
+        restart_magic,
+        [&](std::ostream &out) {
+          visit_state(*state,
+                      [&](const auto &field) { write_binary(out, field); });
+          // The solver history: the rates of the last step, the points
+          // remeshed since the factorisation and the factorised matrix.
+          write_binary(out, static_cast<std::uint8_t>(with_solver_history));
+          if (with_solver_history)
+            {
+              write_binary(out, quadratic_rate);
+              write_binary(
+                out,
+                std::vector<std::uint8_t>(remeshed_since_factorisation.begin(),
+                                          remeshed_since_factorisation.end()));
+              write_binary(out, static_cast<std::uint8_t>(tangent_lu_valid));
+              if (tangent_lu_valid)
+                tangent_lu.write(out);
+            }
+        });
     }
 
 
@@ -358,13 +354,8 @@ namespace surfin
     PFEMSolid::read_restart()
     {
       const std::string file = parameters.output_directory + "/restart.bin";
-      std::ifstream     in(file, std::ios::binary);
-      std::uint64_t     magic = 0;
-      read_binary(in, magic);
-      if (!in || magic != restart_magic)
-        throw std::runtime_error("the file " + file +
-                                 " is not a surfin restart file of this "
-                                 "version");
+      std::ifstream     in =
+        base::open_restart_file(file, restart_magic, "asperity_shearing");
       state = std::make_unique<State>();
       visit_state(*state, [&](auto &field) { read_binary(in, field); });
       std::uint8_t with_solver_history = 0;

@@ -1,3 +1,5 @@
+#include <deal.II/base/symmetric_tensor.h>
+
 #include <surfin/solid/element_kernel.h>
 #include <surfin/solid/thermo_mechanical_element.h>
 #include <surfin/thermal/heat_balance.h>
@@ -10,6 +12,20 @@ namespace surfin
   namespace solid
   {
     using dealii::Tensor;
+
+    ThermoMechanicalHistory
+    elastic_reference(const ThermoMechanicalHistory &history)
+    {
+      const Tensor<2, 3>                 &F   = history.F_history;
+      const dealii::SymmetricTensor<2, 3> b_e = dealii::symmetrize(
+        F * invert(Tensor<2, 3>(history.viscous_deformation)) * transpose(F));
+      ThermoMechanicalHistory reference;
+      reference.F_history = 0;
+      for (const auto &[value, vector] : dealii::eigenvectors(b_e))
+        reference.F_history += std::sqrt(value) * outer_product(vector, vector);
+      return reference;
+    }
+
 
     ThermoMechanicalElement::ThermoMechanicalElement(
       const ThermoMechanicalSettings &settings)

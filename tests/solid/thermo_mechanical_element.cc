@@ -8,7 +8,11 @@
 //   directions: the history carries the out-of-plane stretch) has no nodal
 //   forces, and a cell heated adiabatically by r_ext at a uniform
 //   temperature has no thermal residual when theta - theta_n =
-//   r_ext dt / c_0 (the energy balance (2.5) without conduction).
+//   r_ext dt / c_0 (the energy balance (2.5) without conduction);
+// - the history re-referenced to its elastic state b_e = F C_v^-1 F^T
+//   (elastic_reference()) gives the same residual at a uniform temperature:
+//   to round-off in the solid, and in the melt up to the det C_v = 1
+//   projection of the viscous update.
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/fe/fe_system.h>
@@ -159,6 +163,49 @@ main()
                 history,
                 {{1380.0, 1405.0, 1440.0}},
                 {{1395.0, 1420.0, 1450.0}});
+
+  // Re-referenced history: F_n = b_e^(1/2), C_v = I.
+  {
+    std::vector<ThermoMechanicalHistory> reference;
+    for (const auto &h : history)
+      reference.push_back(elastic_reference(h));
+    const auto         geometry = cell.table.cell(0);
+    const unsigned int n        = cell.fe.n_dofs_per_cell();
+    const auto         compare  = [&](const char      *name,
+                             const PartState &part,
+                             const double     theta,
+                             const double     tolerance) {
+      Vector<double> d(n), d_old(n), v(n), r(n), r_reference(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const unsigned int c = cell.fe.system_to_component_index(i).first;
+          d[i]     = c == 2 ? theta : 4e-4 * std::sin(1.7 * i + 0.3);
+          d_old[i] = c == 2 ? theta - 2.0 : 0.0;
+          v[i]     = c == 2 ? 0.0 : 0.05 * std::sin(0.4 * i);
+        }
+      element.assemble(
+        geometry, history.cbegin(), part, d, d_old, v, 1e-3, 0.0, r, nullptr);
+      element.assemble(geometry,
+                       reference.cbegin(),
+                       part,
+                       d,
+                       d_old,
+                       v,
+                       1e-3,
+                       0.0,
+                       r_reference,
+                       nullptr);
+      r_reference -= r;
+      std::cout << name << ": residual of the re-referenced history within "
+                << tolerance << " of the original: "
+                << (r_reference.linfty_norm() <= tolerance * r.linfty_norm()
+                               ? "yes"
+                               : "NO")
+                << std::endl;
+    };
+    compare("solid plate cell at 900 C", plate, 900.0, 1e-10);
+    compare("stream cell at 1600 C (melt)", stream, 1600.0, 1e-3);
+  }
 
   // Free thermal expansion of a plate cell at 800 C: no nodal forces
   // (quasi-static, no gravity).

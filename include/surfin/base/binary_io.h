@@ -5,8 +5,12 @@
 #include <deal.II/lac/vector.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <functional>
 #include <istream>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -110,6 +114,43 @@ namespace surfin
           read_binary(in, time);
           read_binary(in, name);
         }
+    }
+
+    /**
+     * Write the restart file @p file: the word @p magic (the layout's
+     * version), then what @p write puts into the stream. Written to a
+     * temporary file and renamed, so that an interrupted write never
+     * destroys the previous restart file.
+     */
+    inline void
+    write_restart_file(const std::string                         &file,
+                       const std::uint64_t                        magic,
+                       const std::function<void(std::ostream &)> &write)
+    {
+      {
+        std::ofstream out(file + ".tmp", std::ios::binary);
+        write_binary(out, magic);
+        write(out);
+        if (!out)
+          throw std::runtime_error("cannot write the restart file " + file);
+      }
+      std::rename((file + ".tmp").c_str(), file.c_str());
+    }
+
+    /// Open the restart file @p file and check that it starts with
+    /// @p magic; an error naming the file and @p program otherwise.
+    inline std::ifstream
+    open_restart_file(const std::string  &file,
+                      const std::uint64_t magic,
+                      const std::string  &program)
+    {
+      std::ifstream in(file, std::ios::binary);
+      std::uint64_t found = 0;
+      read_binary(in, found);
+      if (!in || found != magic)
+        throw std::runtime_error("the file " + file + " is not a " + program +
+                                 " restart file of this version");
+      return in;
     }
   } // namespace base
 } // namespace surfin

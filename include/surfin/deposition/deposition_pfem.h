@@ -13,6 +13,7 @@
 #include <surfin/materials/phase_mixture.h>
 #include <surfin/remeshing/alpha_shape_mesher.h>
 #include <surfin/remeshing/connection_zone.h>
+#include <surfin/remeshing/point_adaptivity.h>
 #include <surfin/solid/cell_geometry.h>
 #include <surfin/solid/sparse_lu.h>
 #include <surfin/solid/thermo_mechanical_element.h>
@@ -36,13 +37,16 @@ namespace surfin
       solid::ThermoMechanicalSettings element;
       thermal::SurfaceHeatLoss        plate_heat_loss, stream_heat_loss;
       // Time stepping.
-      double       end_time               = 2000.0;
-      double       output_interval        = 1.0;
-      double       initial_time_step      = 1e-3;
-      double       minimum_time_step      = 1e-7;
-      double       maximum_time_step      = 1.0;
-      unsigned int easy_newton_iterations = 4;
-      unsigned int stop_after_steps       = 0;
+      double end_time        = 2000.0;
+      double output_interval = 1.0;
+      /// (from time, interval) pairs, increasing in time: the output
+      /// interval from that time on.
+      std::vector<std::pair<double, double>> output_interval_changes;
+      double                                 initial_time_step      = 1e-3;
+      double                                 minimum_time_step      = 1e-7;
+      double                                 maximum_time_step      = 1.0;
+      unsigned int                           easy_newton_iterations = 4;
+      unsigned int                           stop_after_steps       = 0;
       // Newton.
       unsigned int max_newton_iterations  = 15;
       double       relative_tolerance     = 1e-8;
@@ -51,11 +55,14 @@ namespace surfin
       double       displacement_tolerance = 1e-12;
       double       temperature_tolerance  = 1e-9;
       // Remeshing and transfer.
-      bool                                remesh = true;
-      remeshing::AlphaShapeParameters     alpha_shape;
-      remeshing::ConnectionZoneParameters connection;
-      transfer::TransferParameters        transfer;
+      bool                                 remesh = true;
+      remeshing::AlphaShapeParameters      alpha_shape;
+      remeshing::ConnectionZoneParameters  connection;
+      remeshing::PointAdaptivityParameters point_adaptivity;
+      transfer::TransferParameters         transfer;
+      bool                                 elastic_reference = true;
       // Results.
+      double wetting_chord       = 0.05;
       double stopped_speed       = 1e-3;
       double solidified_fraction = 1e-4;
       // Output and restart.
@@ -69,6 +76,10 @@ namespace surfin
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /// The output interval at @p time.
+      double
+      output_interval_at(const double time) const;
     };
 
     /// Key results of a deposition run (summary.json; used by tests).
@@ -93,7 +104,10 @@ namespace surfin
       double temperature_at_solidification_end = 0.0;
       /// Extent of the stream's points at the end: half width (the largest
       /// x, half model), and height above the plate surface y = 0.
-      double       bead_half_width = 0.0, bead_height = 0.0;
+      double bead_half_width = 0.0, bead_height = 0.0;
+      /// The wetting angle at the end (degrees, through the bead; -1: no
+      /// contact line yet), see bead_wetting_angle().
+      double       wetting_angle  = -1.0;
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
     };
@@ -143,7 +157,6 @@ namespace surfin
         bool              has_moved = false, has_melted = false;
 
         remeshing::PointCloud                       cloud;
-        std::vector<double>                         temperature;
         remeshing::Mesh                             mesh;
         std::vector<solid::ThermoMechanicalHistory> history;
         std::string                                 csv_rows;
@@ -203,9 +216,36 @@ namespace surfin
       solve_step(const double time, const double dt);
       void
       accept_step(const double dt);
-      /// Returns the number of cells new in the mesh.
-      unsigned int
+      /// What remesh() changed.
+      struct RemeshStatistics
+      {
+        /// Cells not present in the previous mesh.
+        unsigned int n_changed_cells = 0;
+        unsigned int n_inserted      = 0;
+        unsigned int n_removed       = 0;
+      };
+      /// The mesh of the moved points (with point insertion and removal
+      /// first, Algorithm 1, if enabled) and the history transferred to it.
+      RemeshStatistics
       remesh();
+      /// The bead's free surface: the runs of boundary edges with a stream
+      /// point, each as the list of its points in loop order (the body on
+      /// the left).
+      std::vector<std::vector<unsigned int>>
+      bead_outline() const;
+      /**
+       * The wetting angle at the contact line, through the bead: where the
+       * boundary loop passes from the plate surface onto the bead (plate
+       * point a, then stream points), the angle between the plate surface
+       * under the bead (-x) and the chord from a to the first bead surface
+       * point at least the wetting chord length away (90 degrees: a vertical
+       * bead flank, above 90: overhanging). -1 without a contact line.
+       */
+      double
+      bead_wetting_angle() const;
+      /// The bead outline as CSV (segment, x, y) next to the VTU file.
+      void
+      write_outline(const std::string &file) const;
       /// Per point: the melt fraction at its temperature.
       std::vector<double>
       nodal_melt_fraction() const;

@@ -45,10 +45,9 @@ namespace surfin
       virtual void
       parse_parameters(dealii::ParameterHandler &prm) = 0;
 
-      /// The points (into @p cloud) and their initial temperatures.
+      /// The points with their initial temperatures (into @p cloud).
       virtual void
-      create_points(remeshing::PointCloud &cloud,
-                    std::vector<double>   &temperature) const = 0;
+      create_points(remeshing::PointCloud &cloud) const = 0;
 
       /// The conditions of a point with boundary tags @p tags.
       virtual FieldCondition
@@ -99,8 +98,7 @@ namespace surfin
       parse_parameters(dealii::ParameterHandler &prm) override;
 
       void
-      create_points(remeshing::PointCloud &cloud,
-                    std::vector<double>   &temperature) const override;
+      create_points(remeshing::PointCloud &cloud) const override;
       FieldCondition
       condition(const std::uint8_t tags) const override;
       materials::PartState
@@ -144,8 +142,7 @@ namespace surfin
       parse_parameters(dealii::ParameterHandler &prm) override;
 
       void
-      create_points(remeshing::PointCloud &cloud,
-                    std::vector<double>   &temperature) const override;
+      create_points(remeshing::PointCloud &cloud) const override;
       FieldCondition
       condition(const std::uint8_t tags) const override;
       materials::PartState

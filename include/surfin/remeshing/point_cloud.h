@@ -32,6 +32,9 @@ namespace surfin
       /// Nodal volume dilatation phi of the u-phi (P1P1) element (1 =
       /// undeformed).
       std::vector<double> phi;
+      /// Temperature theta_n of a thermo-mechanical body (unused, 0,
+      /// elsewhere).
+      std::vector<double> temperature;
       /// Dead-load nodal force at full load (scaled with the load factor).
       std::vector<Vector2> reference_nodal_force;
       /// Bit mask of the boundary tags of a point (bit k = tag k, k < 8).
@@ -110,6 +113,29 @@ namespace surfin
      */
     void
     extract_boundary(Mesh &mesh);
+
+    /**
+     * Remove the points of @p cloud that are in no cell of @p mesh (the
+     * alpha shape left them out: they leave the body) and renumber the
+     * mesh; returns whether any were removed.
+     */
+    bool
+    remove_unused_points(PointCloud &cloud, Mesh &mesh);
+
+    /**
+     * For each cell of @p mesh the index of the cell of @p previous with the
+     * same corners once the points of @p previous are renumbered by
+     * @p new_index (the map of PointCloud::compact() or adapt_points(), with
+     * numbers::invalid_unsigned_int for removed points; empty: the same
+     * numbering), or numbers::invalid_unsigned_int for a new cell. Both
+     * meshes must be canonical and the renumbering must keep the order of
+     * the points (as compact() and adapt_points() do), so that mapped cells
+     * stay canonical and sorted.
+     */
+    std::vector<unsigned int>
+    previous_cell_indices(const Mesh                      &previous,
+                          const std::vector<unsigned int> &new_index,
+                          const Mesh                      &mesh);
 
     /// Circumradius of the triangle (a, b, c); infinite if it is degenerate.
     double

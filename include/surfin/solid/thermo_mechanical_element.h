@@ -24,6 +24,23 @@ namespace surfin
         dealii::unit_symmetric_tensor<3>();
     };
 
+    /**
+     * The history @p history re-referenced to its elastic state: the stress
+     * of both phases depends on F and C_v only through b_e = F C_v^-1 F^T
+     * and J = det F (the Kirchhoff stress of (5.20) is a function of them),
+     * so F_n = b_e^(1/2) with C_v = I gives the same stress and the same
+     * element residual of the momentum balance, while the flow rule (5.26)
+     * changes only in its det C_v = 1 projection (an O(dt^2) term). In a
+     * flowing melt F_n and C_v grow without bound and only their
+     * combination is meaningful; interpolating them separately at a remesh
+     * destroys it. What changes is the referential heat flux
+     * Q = -k_0 grad_X theta (5.43): measured on the re-referenced
+     * configuration it is -k_0 b_e / J grad_x theta in space, instead of
+     * -k_0 F F^T / J grad_x theta with the accumulated F.
+     */
+    ThermoMechanicalHistory
+    elastic_reference(const ThermoMechanicalHistory &history);
+
     /// What the thermo-mechanical element needs besides geometry and
     /// unknowns.
     struct ThermoMechanicalSettings
