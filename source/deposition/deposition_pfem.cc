@@ -135,6 +135,16 @@ namespace surfin
       state       = std::make_unique<State>();
       auto &cloud = state->cloud;
       scene->create_points(cloud);
+      if (parameters.point_adaptivity.enable)
+        for (const unsigned int group : parameters.point_adaptivity.groups)
+          if (std::find(cloud.group.begin(), cloud.group.end(), group) ==
+              cloud.group.end())
+            throw InputError("remeshing/point adaptivity/groups",
+                             "names point group " + std::to_string(group) +
+                               ", which the scene does not have (plate: " +
+                               std::to_string(remeshing::plate_group) +
+                               ", stream: " +
+                               std::to_string(remeshing::stream_group) + ")");
 
       // The Delaunay mesh of the seed points gives d_avg of (2.54) for the
       // first alpha shape.

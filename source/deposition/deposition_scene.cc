@@ -152,6 +152,18 @@ namespace surfin
       in_subsection(prm, "material/melt", [&]() {
         melt_density = prm.get_double("density");
       });
+      // Fewer than 4 elements across the stream cannot carry its flow.
+      const StreamCrossSection stream =
+        stream_cross_section(process, melt_density);
+      require_parameter(
+        geometry.stream_seed <= stream.width / 4.0,
+        "scene/geometry/stream seed",
+        "is " + dealii::Patterns::Tools::to_string(geometry.stream_seed) +
+          " mm, but the process parameters give a stream "
+          "width d_b = " +
+          dealii::Patterns::Tools::to_string(stream.width) +
+          " mm, which needs a seed of at most d_b / 4 (4 "
+          "elements across)");
     }
 
 

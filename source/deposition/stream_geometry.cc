@@ -104,8 +104,13 @@ namespace surfin
       fine_width        = get_positive_double(prm, "fine width");
       fine_depth        = get_positive_double(prm, "fine depth");
       stream_seed       = get_positive_double(prm, "stream seed");
-      initial_gap       = get_positive_double(prm, "initial gap");
-      const auto whole  = [](const double a, const double b) {
+      initial_gap       = prm.get_double("initial gap");
+      require_parameter(initial_gap > 0.0,
+                        "initial gap",
+                        "= " + prm.get("initial gap") +
+                          ": must be > 0 (the stream would start touching "
+                          "or inside the plate)");
+      const auto whole = [](const double a, const double b) {
         const double n = a / b;
         return n >= 1.0 - 1e-9 && std::abs(n - std::round(n)) < 1e-9;
       };
