@@ -4,11 +4,9 @@
 //   thermal expansion, and molten with its transformation stretch; the
 //   stream solidified and cooled to 25 C with its transformation stretch
 //   (5.15) and thermal contraction (5.17);
-// - Maxwell relaxation of the melt under a held small shear, against
-//   sigma_12 = G gamma exp(-t / tau) with tau = 2 eta_v / G_mel (the rate
-//   factor of (5.26) with M_v of (5.27) is G_mel / (2 eta_v)), and against
-//   the implicit Euler recursion (1 + dt / tau)^-n; under a large shear the
-//   flow keeps det C_v = 1 and relaxes the stress completely;
+// - under a large held shear the melt's flow keeps det C_v = 1 and relaxes
+//   the stress completely, also in one step of 1000 tau (tau = 2 eta_v /
+//   G_mel; the small-strain Maxwell responses are in maxwell_melt.cc);
 // - the heat released by cooling through the melt range against the
 //   enthalpy jump rho_0 [L + (c_mel - c_sol) theta_abs] integrated over
 //   zeta_mel (independent quadrature), for both discretisations of the
@@ -81,42 +79,13 @@ namespace
   }
 
   void
-  maxwell_relaxation(const PhaseMixture &law, const PartState &stream)
+  maxwell_flow(const PhaseMixture &law, const PartState &stream)
   {
     const auto  &p = law.parameters();
     const double G = p.melt.young_modulus / (2.0 + 2.0 * p.melt.poisson_ratio);
     const double tau   = 2.0 * p.melt.viscosity / G;
     const double theta = 1800.0;
 
-    // Small shear, held: relaxation to t = tau in 200 steps.
-    {
-      const double gamma          = 1e-4;
-      Tensor<2, 3> F              = isotropic(1.0);
-      F[0][1]                     = gamma;
-      SymmetricTensor<2, 3> C_v   = unit_symmetric_tensor<3>();
-      const unsigned int    n     = 200;
-      const double          dt    = tau / n;
-      double                sigma = 0.0;
-      for (unsigned int step = 0; step < n; ++step)
-        {
-          const auto r = law.evaluate(F, theta, theta, C_v, dt, stream);
-          C_v          = r.viscous_deformation;
-          sigma        = r.piola_stress[0][1];
-        }
-      const double exact    = G * gamma * std::exp(-1.0);
-      const double discrete = G * gamma * std::pow(1.0 + dt / tau, -double(n));
-      std::cout << "Maxwell relaxation, gamma = 1e-4, t = tau = 2 eta / G = "
-                << std::setprecision(4) << tau << " ms:" << std::endl
-                << "  sigma_12 / (G gamma) = " << std::setprecision(5)
-                << sigma / (G * gamma) << ", exp(-1) = " << std::exp(-1.0)
-                << std::endl
-                << "  within 0.5 % of exp(-t / tau): "
-                << (std::abs(sigma - exact) < 5e-3 * exact ? "yes" : "NO")
-                << std::endl
-                << "  within 1e-3 of the implicit Euler recursion: "
-                << (std::abs(sigma - discrete) < 1e-3 * discrete ? "yes" : "NO")
-                << std::endl;
-    }
     // Large shear: the flow relaxes it completely and keeps det C_v = 1;
     // a single step of 1000 tau converges as well.
     for (const double steps_per_tau : {10.0, 1e-3})
@@ -270,7 +239,7 @@ main()
   stream.initial_temperature = 1738.0;
 
   stress_free_states(law, plate, stream);
-  maxwell_relaxation(law, stream);
+  maxwell_flow(law, stream);
   latent_heat(parameters, stream);
   std::cout << "E_sol(1350 C) = " << std::setprecision(4)
             << law.solid_young_modulus(1350.0) / 1e3
