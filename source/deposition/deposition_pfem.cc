@@ -29,10 +29,10 @@ namespace surfin
     using remeshing::Point2;
     using solid::StepFailure;
     constexpr global_dof_index invalid_dof = dealii::numbers::invalid_dof_index;
-    /// Unknowns per point: u_x, u_y, theta.
-    constexpr unsigned int n_components          = 3;
+    /// Unknowns per point: u_x, u_y, theta, and phi for the u-phi-theta
+    /// element.
     constexpr unsigned int temperature_component = 2;
-    constexpr unsigned int dofs_per_cell         = 3 * n_components;
+    constexpr unsigned int phi_component         = 3;
 
     namespace
     {
@@ -89,6 +89,8 @@ namespace surfin
         , prm(prm)
         , scene(create_scene(prm))
         , element(parameters.element)
+        , n_components(parameters.element.mixed ? 4 : 3)
+        , dofs_per_cell(3 * n_components)
         , fe(dealii::FE_SimplexP<2>(1), n_components)
         , quadrature(solid::three_point_triangle_rule())
         , computing_timer(std::cout,
@@ -163,6 +165,12 @@ namespace surfin
       state->dt               = parameters.initial_time_step;
       state->next_output_time = parameters.output_interval;
       setup_system();
+      const auto mass                        = group_masses();
+      state->results.initial_stream_mass     = mass[1];
+      state->results.stream_mass             = mass[1];
+      state->results.connection_mass         = mass[2];
+      state->results.initial_internal_energy = internal_energy();
+      state->results.internal_energy = state->results.initial_internal_energy;
     }
 
 
@@ -178,7 +186,7 @@ namespace surfin
         for (const unsigned int p : cell)
           in_mesh[p] = true;
       point_dofs.assign(cloud.size(),
-                        {{invalid_dof, invalid_dof, invalid_dof}});
+                        {{invalid_dof, invalid_dof, invalid_dof, invalid_dof}});
       n_dofs = 0;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (in_mesh[p])
@@ -219,6 +227,8 @@ namespace surfin
           {
             solution[point_dofs[p][temperature_component]] =
               state->cloud.temperature[p];
+            if (parameters.element.mixed)
+              solution[point_dofs[p][phi_component]] = cloud.phi[p];
             for (unsigned int c = 0; c < 2; ++c)
               velocity[point_dofs[p][c]] = cloud.velocity[p][c];
           }
@@ -237,7 +247,7 @@ namespace surfin
             continue;
           const FieldCondition condition =
             scene->condition(cloud.boundary_tags[p]);
-          for (unsigned int c = 0; c < n_components; ++c)
+          for (unsigned int c = 0; c < condition.fixed.size(); ++c)
             if (condition.fixed[c])
               {
                 const global_dof_index dof = point_dofs[p][c];
@@ -327,6 +337,7 @@ namespace surfin
       dealii::FullMatrix<double>    edge_matrix(2, 2);
       dealii::Vector<double>        edge_residual(2);
       std::vector<global_dof_index> edge_dofs(2);
+      surface_loss_rate = 0.0;
       for (const auto &[a, b] : state->mesh.boundary_edges)
         {
           if (!scene->loses_heat(cloud.boundary_tags[a],
@@ -343,6 +354,7 @@ namespace surfin
                                           &edge_matrix);
           for (unsigned int i = 0; i < 2; ++i)
             residual[edge_dofs[i]] += edge_residual[i];
+          surface_loss_rate += edge_residual[0] + edge_residual[1];
           edge_residual *= -1.0;
           constraints.distribute_local_to_global(edge_matrix,
                                                  edge_residual,
@@ -352,11 +364,16 @@ namespace surfin
                                                  true);
         }
 
+      // The fixed temperatures take what the balance of their points
+      // leaves: minus its residual.
       std::array<double, 2> norms = {{0.0, 0.0}};
+      sink_rate                   = 0.0;
       for (global_dof_index i = 0; i < n_dofs; ++i)
         if (!constraints.is_constrained(i))
           norms[i % n_components == temperature_component] +=
             residual[i] * residual[i];
+        else if (i % n_components == temperature_component)
+          sink_rate -= residual[i];
       return {{std::sqrt(norms[0]), std::sqrt(norms[1])}};
     }
 
@@ -410,6 +427,57 @@ namespace surfin
     }
 
 
+    double
+    DepositionPFEM::internal_energy() const
+    {
+      const auto &s     = *state;
+      const auto &cells = s.mesh.cells;
+      const auto &law   = element.law();
+      double      U     = 0.0;
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          const auto geometry = cell_geometry.cell(k);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const auto  &xi = quadrature.point(q);
+              const double theta =
+                (1.0 - xi[0] - xi[1]) * s.cloud.temperature[cells[k][0]] +
+                xi[0] * s.cloud.temperature[cells[k][1]] +
+                xi[1] * s.cloud.temperature[cells[k][2]];
+              U += law.internal_energy(theta, cell_parts[k]) * geometry.JxW(q) /
+                   determinant(s.history[k * quadrature.size() + q].F_history);
+            }
+        }
+      return U;
+    }
+
+
+    std::array<double, 3>
+    DepositionPFEM::group_masses() const
+    {
+      const auto           &s     = *state;
+      const auto           &cells = s.mesh.cells;
+      const auto           &law   = parameters.element.material;
+      std::array<double, 3> mass  = {{0.0, 0.0, 0.0}};
+      for (std::size_t k = 0; k < cells.size(); ++k)
+        {
+          const double rho      = cell_parts[k].initial_phase ==
+                                 materials::PartState::InitialPhase::solid
+                                    ? law.solid.density
+                                    : law.melt.density;
+          const auto   geometry = cell_geometry.cell(k);
+          double      &m =
+            mass[static_cast<unsigned int>(
+                   remeshing::element_group(cells[k], s.cloud.group)) -
+                 1];
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            m += rho * geometry.JxW(q) /
+                 determinant(s.history[k * quadrature.size() + q].F_history);
+        }
+      return mass;
+    }
+
+
     std::vector<dealii::Point<2>>
     DepositionPFEM::quadrature_points() const
     {
@@ -454,6 +522,22 @@ namespace surfin
         for (auto &h : updated)
           h = solid::elastic_reference(h);
 
+      // What crossed the boundary in the step (of the converged state).
+      double reference_volume = 0.0;
+      for (std::size_t k = 0; k < s.mesh.cells.size(); ++k)
+        {
+          const auto geometry = cell_geometry.cell(k);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            reference_volume +=
+              geometry.JxW(q) /
+              determinant(s.history[k * quadrature.size() + q].F_history);
+        }
+      s.results.external_heat +=
+        scene->external_heat_source(s.time, s.time + dt) * reference_volume *
+        dt;
+      s.results.surface_heat_loss += surface_loss_rate * dt;
+      s.results.sink_heat += sink_rate * dt;
+
       auto &cloud = s.cloud;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (point_dofs[p][0] != invalid_dof)
@@ -467,6 +551,8 @@ namespace surfin
               }
             s.cloud.temperature[p] =
               solution[point_dofs[p][temperature_component]];
+            if (parameters.element.mixed)
+              cloud.phi[p] = solution[point_dofs[p][phi_component]];
           }
 
       if (!parameters.remesh)
@@ -711,21 +797,29 @@ namespace surfin
                 nodal[cell->vertex_dof_index(v, c)] = cloud.u[p][c];
               nodal[cell->vertex_dof_index(v, temperature_component)] =
                 s.cloud.temperature[p];
+              if (parameters.element.mixed)
+                nodal[cell->vertex_dof_index(v, phi_component)] = cloud.phi[p];
               cell_melt_fraction[k] += melt_fraction[p] / 3.0;
             }
           cell_group[k] = static_cast<double>(
             remeshing::element_group(s.mesh.cells[k], cloud.group));
         }
 
-      const std::vector<std::string> names = {"displacement",
-                                              "displacement",
-                                              "temperature"};
+      std::vector<std::string> names = {"displacement",
+                                        "displacement",
+                                        "temperature"};
       using DCI =
         dealii::DataComponentInterpretation::DataComponentInterpretation;
-      const std::vector<DCI> interpretation = {
+      std::vector<DCI> interpretation = {
         dealii::DataComponentInterpretation::component_is_part_of_vector,
         dealii::DataComponentInterpretation::component_is_part_of_vector,
         dealii::DataComponentInterpretation::component_is_scalar};
+      if (parameters.element.mixed)
+        {
+          names.push_back("phi");
+          interpretation.push_back(
+            dealii::DataComponentInterpretation::component_is_scalar);
+        }
       dealii::DataOut<2> data_out;
       data_out.attach_dof_handler(dof_handler);
       data_out.add_data_vector(nodal,

@@ -1,6 +1,9 @@
 #include <surfin/base/input_error.h>
 #include <surfin/deposition/deposition_pfem.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace surfin
 {
   namespace deposition
@@ -19,6 +22,28 @@ namespace surfin
           "Whether the heat source of the transformation r_mec (5.37)-(5.38) "
           "(latent heat and the phases' energy difference) enters the energy "
           "balance; the one-element example of figure 5.2 leaves it out.");
+      }
+      prm.leave_subsection();
+
+      prm.enter_subsection("discretisation");
+      {
+        prm.declare_entry(
+          "element",
+          "TRI3",
+          Patterns::Selection("TRI3|P1P1"),
+          "TRI3: displacement and temperature at the corners (the thesis' "
+          "element). P1P1: also a nodal volume dilatation phi that sets the "
+          "volume the law sees (F~ = (phi / J)^(1/3) F, section 4.1.2), so "
+          "that the isochoric flow of the melt does not lock the linear "
+          "triangle.");
+        prm.declare_entry(
+          "stabilisation factor",
+          "0.1",
+          Patterns::Double(0),
+          "alpha_s^phi / K of the projection stabilisation (4.7), P1P1 "
+          "only; 0.1 is the recommendation alpha_s^phi = K / 10 of (4.28). "
+          "K / G is taken from the melt's Poisson ratio (Table 5.1 gives "
+          "both parts the same).");
       }
       prm.leave_subsection();
 
@@ -244,6 +269,21 @@ namespace surfin
         element.material.parse_parameters(prm);
         element.transformation_heat = prm.get_bool("transformation heat");
       });
+      in_subsection(prm, "discretisation", [&]() {
+        element.mixed = prm.get("element") == "P1P1";
+        if (element.mixed)
+          {
+            // K and K / G of the melt: the phi equations weighted by K are
+            // forces, and alpha_s^phi / G = factor K / G.
+            const double nu = element.material.melt.poisson_ratio;
+            const double K =
+              element.material.melt.young_modulus / (3.0 * (1.0 - 2.0 * nu));
+            element.phi_weight = K;
+            element.stabilisation_over_shear =
+              prm.get_double("stabilisation factor") * 2.0 * (1.0 + nu) /
+              (3.0 * (1.0 - 2.0 * nu));
+          }
+      });
       const double absolute_zero = element.material.absolute_zero;
       in_subsection(prm, "heat loss/plate", [&]() {
         plate_heat_loss.parse_parameters(prm, absolute_zero);
@@ -341,6 +381,27 @@ namespace surfin
         if (time >= from)
           interval = later_interval;
       return interval;
+    }
+
+
+    unsigned int
+    DepositionParameters::steps_to_end(const double time,
+                                       const double time_step,
+                                       const double next_output_time) const
+    {
+      unsigned int n = 0;
+      double       t = time, dt = time_step, output = next_output_time;
+      const double eps = 1e-12 * end_time;
+      while (t < end_time - eps)
+        {
+          const double target = std::min(t + dt, output);
+          if (std::abs(target - output) <= eps)
+            output = std::min(output + output_interval_at(target), end_time);
+          t  = target;
+          dt = std::min(2.0 * dt, maximum_time_step);
+          ++n;
+        }
+      return n;
     }
   } // namespace deposition
 } // namespace surfin

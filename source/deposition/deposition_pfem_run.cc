@@ -25,9 +25,11 @@ namespace surfin
         "step,time,dt,newton_iterations,n_elements,n_changed_elements,"
         "n_points,n_rollbacks,min_temperature,max_temperature,"
         "max_melt_fraction,max_speed,bead_half_width,bead_height,"
-        "wetting_angle,n_points_inserted,n_points_removed\n";
+        "wetting_angle,n_points_inserted,n_points_removed,stream_mass,"
+        "connection_mass,internal_energy,external_heat,surface_heat_loss,"
+        "sink_heat\n";
 
-      constexpr std::uint64_t restart_magic = 0x73757266444544'02ull;
+      constexpr std::uint64_t restart_magic = 0x73757266444544'03ull;
 
       /// Every field of the run state, in restart-file order.
       template <typename StateType, typename Visitor>
@@ -52,6 +54,14 @@ namespace surfin
         field(s.results.bead_half_width);
         field(s.results.bead_height);
         field(s.results.wetting_angle);
+        field(s.results.initial_stream_mass);
+        field(s.results.stream_mass);
+        field(s.results.connection_mass);
+        field(s.results.initial_internal_energy);
+        field(s.results.internal_energy);
+        field(s.results.external_heat);
+        field(s.results.surface_heat_loss);
+        field(s.results.sink_heat);
         field(s.cloud.X);
         field(s.cloud.u);
         field(s.cloud.velocity);
@@ -95,7 +105,6 @@ namespace surfin
                 << " unknowns" << std::endl;
 
       const auto        wall_start = std::chrono::steady_clock::now();
-      const double      start_time = state->time;
       const double      end        = parameters.end_time;
       const double      eps        = 1e-12 * end;
       State             good       = *state;
@@ -189,6 +198,10 @@ namespace surfin
               r.peak_melt_fraction = std::max(r.peak_melt_fraction, max_melt);
               r.bead_half_width    = half_width;
               r.bead_height        = height;
+              const auto mass      = group_masses();
+              r.stream_mass        = mass[1];
+              r.connection_mass    = mass[2];
+              r.internal_energy    = internal_energy();
               if (scene->has_connection_zone())
                 r.wetting_angle = bead_wetting_angle();
               if (max_speed > parameters.stopped_speed)
@@ -213,7 +226,10 @@ namespace surfin
                   << max_temperature << ',' << max_melt << ',' << max_speed
                   << ',' << half_width << ',' << height << ','
                   << r.wetting_angle << ',' << remeshed.n_inserted << ','
-                  << remeshed.n_removed << '\n';
+                  << remeshed.n_removed << ',' << r.stream_mass << ','
+                  << r.connection_mass << ',' << r.internal_energy << ','
+                  << r.external_heat << ',' << r.surface_heat_loss << ','
+                  << r.sink_heat << '\n';
               s.csv_rows += row.str();
               std::ofstream(csv_file, std::ios::app) << row.str();
 
@@ -250,13 +266,17 @@ namespace surfin
                     std::chrono::duration<double>(
                       std::chrono::steady_clock::now() - wall_start)
                       .count();
-                  const double done =
-                    (s.time - start_time) / (end - start_time);
-                  std::cout << "  " << std::fixed << std::setprecision(1)
-                            << 100.0 * s.time / end << "%  ETA "
-                            << format_duration(elapsed * (1.0 - done) /
-                                               std::max(done, 1e-12))
-                            << std::defaultfloat;
+                  // dt grows by orders of magnitude here (the impact
+                  // against the cooling): the ETA takes the mean wall time
+                  // of the steps so far times the fewest steps still
+                  // needed, not the pace per simulated time.
+                  const unsigned int remaining =
+                    parameters.steps_to_end(s.time, s.dt, s.next_output_time);
+                  std::cout
+                    << "  " << std::fixed << std::setprecision(1)
+                    << 100.0 * s.time / end << "%  ETA "
+                    << format_duration(elapsed * remaining / (steps_done + 1))
+                    << std::defaultfloat;
                 }
               std::cout << std::endl;
               good = *state;
@@ -301,8 +321,13 @@ namespace surfin
                 << summary.temperature_at_solidification_end
                 << "\nbead half width = " << summary.bead_half_width
                 << ", height = " << summary.bead_height
-                << ", wetting angle = " << summary.wetting_angle
-                << "\nsteps = " << summary.n_steps
+                << ", wetting angle = " << summary.wetting_angle;
+      if (scene->has_connection_zone())
+        std::cout << "\nstream mass = " << summary.stream_mass << " (initially "
+                  << summary.initial_stream_mass
+                  << "), connection zone mass = " << summary.connection_mass
+                  << " (g per mm)";
+      std::cout << "\nsteps = " << summary.n_steps
                 << ", rollbacks = " << summary.n_rollbacks
                 << ", Newton iterations = " << summary.n_newton_iterations
                 << std::endl;
@@ -340,6 +365,16 @@ namespace surfin
           << "  \"bead_half_width\": " << summary.bead_half_width << ",\n"
           << "  \"bead_height\": " << summary.bead_height << ",\n"
           << "  \"wetting_angle_degrees\": " << summary.wetting_angle << ",\n"
+          << "  \"initial_stream_mass\": " << summary.initial_stream_mass
+          << ",\n"
+          << "  \"stream_mass\": " << summary.stream_mass << ",\n"
+          << "  \"connection_mass\": " << summary.connection_mass << ",\n"
+          << "  \"initial_internal_energy\": "
+          << summary.initial_internal_energy << ",\n"
+          << "  \"internal_energy\": " << summary.internal_energy << ",\n"
+          << "  \"external_heat\": " << summary.external_heat << ",\n"
+          << "  \"surface_heat_loss\": " << summary.surface_heat_loss << ",\n"
+          << "  \"sink_heat\": " << summary.sink_heat << ",\n"
           << "  \"steps\": " << summary.n_steps << ",\n"
           << "  \"rollbacks\": " << summary.n_rollbacks << ",\n"
           << "  \"newton_iterations\": " << summary.n_newton_iterations << ",\n"

@@ -2,6 +2,7 @@
 #include <surfin/deposition/deposition_scene.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace surfin
 {
@@ -213,6 +214,125 @@ namespace surfin
     }
 
 
+    namespace
+    {
+      /// Tag of the gravity current's floor points.
+      constexpr std::uint8_t floor_tag = 1u << 1;
+
+      /// The number of seeds in @p length; an InputError naming
+      /// @p parameter unless it is a whole number.
+      unsigned int
+      whole_seeds(const double length, const double seed, const char *name)
+      {
+        const double n = length / seed;
+        require_parameter(std::abs(n - std::round(n)) < 1e-9 * n && n >= 1.0,
+                          name,
+                          "= " + dealii::Patterns::Tools::to_string(length) +
+                            " must be a whole multiple of the seed " +
+                            dealii::Patterns::Tools::to_string(seed));
+        return static_cast<unsigned int>(std::round(n));
+      }
+    } // namespace
+
+
+    void
+    GravityCurrentScene::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("gravity current");
+      prm.declare_entry("half width",
+                        "1.0",
+                        dealii::Patterns::Double(),
+                        "Initial half width of the melt rectangle (mm), "
+                        "right of the symmetry line; a multiple of the seed.");
+      prm.declare_entry("height",
+                        "0.5",
+                        dealii::Patterns::Double(),
+                        "Initial height of the melt rectangle (mm), "
+                        "including the connection layer; a multiple of the "
+                        "seed.");
+      prm.declare_entry("seed",
+                        "0.05",
+                        dealii::Patterns::Double(),
+                        "Point spacing of melt and floor (mm); also set "
+                        "'remeshing/connection zone/gap height' to it.");
+      prm.declare_entry("floor length",
+                        "4.0",
+                        dealii::Patterns::Double(),
+                        "Length of the rigid floor (mm), beyond the front's "
+                        "run-out; a multiple of the seed.");
+      prm.declare_entry("temperature",
+                        "1800",
+                        dealii::Patterns::Double(),
+                        "Temperature of melt and floor (C), above the melt "
+                        "range, so that the melt fraction is 1.");
+      prm.leave_subsection();
+    }
+
+
+    void
+    GravityCurrentScene::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "scene/gravity current", [&]() {
+        seed         = get_positive_double(prm, "seed");
+        half_width   = get_positive_double(prm, "half width");
+        height       = get_positive_double(prm, "height");
+        floor_length = get_positive_double(prm, "floor length");
+        temperature  = prm.get_double("temperature");
+        whole_seeds(half_width, seed, "half width");
+        require_parameter(whole_seeds(height, seed, "height") >= 2,
+                          "height",
+                          "must be at least two seeds");
+        require_parameter(whole_seeds(floor_length, seed, "floor length") >
+                            whole_seeds(half_width, seed, "half width"),
+                          "floor length",
+                          "must exceed the half width");
+      });
+    }
+
+
+    void
+    GravityCurrentScene::create_points(remeshing::PointCloud &cloud) const
+    {
+      const unsigned int n_floor = whole_seeds(floor_length, seed, "");
+      const unsigned int n_x     = whole_seeds(half_width, seed, "");
+      const unsigned int n_y     = whole_seeds(height, seed, "");
+      for (const double y : {-seed, 0.0})
+        for (unsigned int i = 0; i <= n_floor; ++i)
+          cloud.add_point({i * seed, y}, floor_tag | (i == 0 ? symmetry : 0));
+      cloud.group.assign(cloud.size(), remeshing::plate_group);
+      for (unsigned int j = 1; j <= n_y; ++j)
+        for (unsigned int i = 0; i <= n_x; ++i)
+          {
+            cloud.add_point({i * seed, j * seed}, i == 0 ? symmetry : 0);
+            cloud.group.back() = remeshing::stream_group;
+          }
+      cloud.temperature.assign(cloud.size(), temperature);
+    }
+
+
+    FieldCondition
+    GravityCurrentScene::condition(const std::uint8_t tags) const
+    {
+      FieldCondition condition;
+      if (tags & floor_tag)
+        {
+          condition.fixed       = {{true, true, true}};
+          condition.temperature = temperature;
+        }
+      condition.fixed[0] = condition.fixed[0] || (tags & symmetry);
+      return condition;
+    }
+
+
+    materials::PartState
+    GravityCurrentScene::part(const remeshing::ElementGroup) const
+    {
+      // The floor is fixed: its material does not matter; melt like the
+      // rest, so that nothing transforms.
+      return {materials::PartState::InitialPhase::melt, temperature};
+    }
+
+
     void
     declare_scene_parameters(dealii::ParameterHandler &prm)
     {
@@ -220,11 +340,15 @@ namespace surfin
       prm.declare_entry("type",
                         "elliptical stream",
                         dealii::Patterns::Selection(
-                          "one element|elliptical stream"),
-                        "The scene: the one-element example of figure 5.2 or "
-                        "the elliptical stream on the baseplate of 5.3.4.");
+                          "one element|elliptical stream|gravity current"),
+                        "The scene: the one-element example of figure 5.2, "
+                        "the elliptical stream on the baseplate of 5.3.4, or "
+                        "a viscous gravity current on a rigid floor (a check "
+                        "of the flow against Huppert's similarity "
+                        "solution).");
       OneElementScene::declare_parameters(prm);
       EllipticalStreamScene::declare_parameters(prm);
+      GravityCurrentScene::declare_parameters(prm);
       prm.leave_subsection();
     }
 
@@ -236,6 +360,8 @@ namespace surfin
       in_subsection(prm, "scene", [&]() {
         if (prm.get("type") == "one element")
           scene = std::make_unique<OneElementScene>();
+        else if (prm.get("type") == "gravity current")
+          scene = std::make_unique<GravityCurrentScene>();
         else
           scene = std::make_unique<EllipticalStreamScene>();
       });

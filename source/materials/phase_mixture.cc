@@ -189,6 +189,10 @@ namespace surfin
       /// (5.44), and the caloric part of the heat source D - theta dD/dtheta
       /// of (5.37)-(5.38): with the energies (5.33)-(5.34) it is
       /// rho_0 [-(c_mel - c_sol) theta_abs - L_sol / rho_sol] d zeta / dt.
+      /// With the difference quotient the bracket is taken at theta_n, so
+      /// that c_0(theta) (theta - theta_n) - r dt is exactly the change of
+      /// the internal energy PhaseMixture::internal_energy() over the step
+      /// (the discrete energy balance holds to round-off).
       template <typename Number>
       struct CaloricPart
       {
@@ -236,10 +240,15 @@ namespace surfin
           c.xi_mel * melt.density * melt.specific_heat_capacity;
         c.heat_conductivity = c.xi_sol * solid.heat_conductivity +
                               c.xi_mel * melt.heat_conductivity;
+        const Number energy_temperature =
+          p.transformation_rate ==
+              PhaseMixtureParameters::TransformationRate::tangent
+            ? theta
+            : Number(old_temperature);
         c.heat_source =
           c.density *
           (-(melt.specific_heat_capacity - solid.specific_heat_capacity) *
-             (theta - p.absolute_zero) -
+             (energy_temperature - p.absolute_zero) -
            solid.specific_latent_heat) *
           c.zeta_rate;
         return c;
@@ -301,7 +310,9 @@ namespace surfin
         "'tangent' is Algorithm 3, line 10 (d zeta / d theta (theta - "
         "theta_n) / dt), which loses latent heat where a step jumps across "
         "the melt range; 'difference quotient' (zeta(theta) - "
-        "zeta(theta_n)) / dt releases it exactly.");
+        "zeta(theta_n)) / dt releases it exactly, with the phases' energy "
+        "difference at theta_n, so that every step changes the internal "
+        "energy by exactly the heat put in.");
       prm.enter_subsection("melt");
       {
         prm.declare_entry("density",
@@ -455,6 +466,23 @@ namespace surfin
     }
 
 
+    double
+    PhaseMixture::internal_energy(const double     theta,
+                                  const PartState &part) const
+    {
+      const auto  &melt  = coefficients.melt;
+      const auto  &solid = coefficients.solid;
+      const double zeta  = melt_fraction(theta);
+      const double rho_0 = part.initial_phase == PartState::InitialPhase::solid
+                             ? solid.density
+                             : melt.density;
+      return rho_0 * ((zeta * melt.specific_heat_capacity +
+                       (1.0 - zeta) * solid.specific_heat_capacity) *
+                        (theta - coefficients.absolute_zero) +
+                      zeta * solid.specific_latent_heat);
+    }
+
+
     CaloricResponse
     PhaseMixture::caloric_response(const double     theta_in,
                                    const double     old_temperature,
@@ -554,9 +582,9 @@ namespace surfin
             Matrix<double> guess;
             for (unsigned int i = 0; i < 3; ++i)
               for (unsigned int j = 0; j < 3; ++j)
-                guess[i][j] = (old_viscous_deformation[i][j] +
-                               a * C_iso[i][j].val()) /
-                              (1.0 + a);
+                guess[i][j] =
+                  (old_viscous_deformation[i][j] + a * C_iso[i][j].val()) /
+                  (1.0 + a);
             const double unimodular = std::cbrt(1.0 / determinant(guess));
             for (unsigned int k = 0; k < 6; ++k)
               x[k] = unimodular * guess[pair[k][0]][pair[k][1]];

@@ -8,15 +8,16 @@ namespace surfin
 {
   namespace solid
   {
+    template <std::size_t max_components>
     void
     make_point_sparsity_pattern(
       const std::vector<std::array<unsigned int, 3>> &cells,
-      const std::vector<std::array<dealii::types::global_dof_index, 3>>
-                                              &point_dofs,
-      const unsigned int                       n_components,
-      const dealii::types::global_dof_index    n_dofs,
-      const dealii::AffineConstraints<double> &constraints,
-      dealii::SparsityPattern                 &pattern)
+      const std::vector<std::array<dealii::types::global_dof_index,
+                                   max_components>>  &point_dofs,
+      const unsigned int                              n_components,
+      const dealii::types::global_dof_index           n_dofs,
+      const dealii::AffineConstraints<double>        &constraints,
+      dealii::SparsityPattern                        &pattern)
     {
       using dealii::types::global_dof_index;
       for (const auto &line : constraints.get_lines())
@@ -61,6 +62,24 @@ namespace surfin
       // Sorts each row, the diagonal first.
       pattern.copy_from(n_dofs, n_dofs, rows.begin(), rows.end());
     }
+
+
+    template void
+    make_point_sparsity_pattern<3>(
+      const std::vector<std::array<unsigned int, 3>> &,
+      const std::vector<std::array<dealii::types::global_dof_index, 3>> &,
+      const unsigned int,
+      const dealii::types::global_dof_index,
+      const dealii::AffineConstraints<double> &,
+      dealii::SparsityPattern &);
+    template void
+    make_point_sparsity_pattern<4>(
+      const std::vector<std::array<unsigned int, 3>> &,
+      const std::vector<std::array<dealii::types::global_dof_index, 4>> &,
+      const unsigned int,
+      const dealii::types::global_dof_index,
+      const dealii::AffineConstraints<double> &,
+      dealii::SparsityPattern &);
 
 
     std::vector<unsigned int>

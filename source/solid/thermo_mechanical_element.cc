@@ -51,6 +51,7 @@ namespace surfin
       state.theta            = 0.0;
       state.old_theta        = 0.0;
       state.grad_theta       = 0;
+      state.phi              = settings.mixed ? 0.0 : 1.0;
       state.G.resize(n);
       for (unsigned int i = 0; i < n; ++i)
         {
@@ -61,16 +62,29 @@ namespace surfin
           if (c < 2)
             for (unsigned int L = 0; L < 2; ++L)
               state.F[c][L] += d[i] * state.G[i][L];
-          else
+          else if (c == 2)
             {
               state.theta += d[i] * geometry.shape_value(i, q);
               state.old_theta += d_old[i] * geometry.shape_value(i, q);
               state.grad_theta += d[i] * state.G[i];
             }
+          else
+            state.phi += d[i] * geometry.shape_value(i, q);
         }
-      const double J = determinant(state.F);
-      if (!(J > 0.0) || !std::isfinite(J))
+      state.J = determinant(state.F);
+      if (!(state.J > 0.0) || !std::isfinite(state.J))
         throw StepFailure("J = det F <= 0 at a quadrature point");
+      if (!(state.phi > 0.0) || !std::isfinite(state.phi))
+        throw StepFailure("volume dilatation phi <= 0 at a quadrature point");
+    }
+
+
+    Tensor<2, 3>
+    ThermoMechanicalElement::material_deformation(const PointState &state) const
+    {
+      if (settings.mixed)
+        return std::cbrt(state.phi / state.J) * state.F;
+      return state.F;
     }
 
 
@@ -93,10 +107,12 @@ namespace surfin
       if (tangent)
         *tangent = 0;
 
-      std::vector<unsigned int> u_dofs, theta_dofs;
+      std::vector<unsigned int> u_dofs, theta_dofs, phi_dofs;
       for (unsigned int i = 0; i < n; ++i)
-        (fe.system_to_component_index(i).first < 2 ? u_dofs : theta_dofs)
-          .push_back(i);
+        {
+          const unsigned int c = fe.system_to_component_index(i).first;
+          (c < 2 ? u_dofs : c == 2 ? theta_dofs : phi_dofs).push_back(i);
+        }
       std::vector<double>       N_theta(theta_dofs.size());
       std::vector<Tensor<1, 2>> G_theta(theta_dofs.size());
 
@@ -107,7 +123,7 @@ namespace surfin
           materials::PhaseMixtureResponse m;
           try
             {
-              m = material.evaluate(state.F,
+              m = material.evaluate(material_deformation(state),
                                     state.theta,
                                     state.old_theta,
                                     history[q].viscous_deformation,
@@ -118,7 +134,29 @@ namespace surfin
             {
               throw StepFailure(failure.what());
             }
-          const double dV0 = state.dV0;
+          const double dV0     = state.dV0;
+          const auto   F_inv_T = transpose(invert(state.F));
+          // Derivatives in phi of P and r_mec (mixed only); dP/dF and
+          // d r_mec / dF become those in F through F~ (4.17)-(4.21).
+          Tensor<2, 3> dP_dphi;
+          double       dr_dphi = 0.0;
+          if (settings.mixed && tangent)
+            {
+              const double c = std::cbrt(state.phi / state.J);
+              auto        &A = m.piola_stress_derivative;
+              Tensor<2, 3> A_F;
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int J = 0; J < 3; ++J)
+                  A_F[i][J] = scalar_product(A[i][J], state.F);
+              for (unsigned int i = 0; i < 3; ++i)
+                for (unsigned int J = 0; J < 3; ++J)
+                  A[i][J] = c * (A[i][J] - A_F[i][J] * F_inv_T / 3.0);
+              dP_dphi          = c * A_F / (3.0 * state.phi);
+              auto        &R   = m.heat_source_deformation_derivative;
+              const double R_F = scalar_product(R, state.F);
+              R                = c * (R - R_F * F_inv_T / 3.0);
+              dr_dphi          = c * R_F / (3.0 * state.phi);
+            }
 
           // Momentum: stress, inertia (2.22) and body force.
           Tensor<1, 2> acceleration;
@@ -163,8 +201,35 @@ namespace surfin
                                              dV0,
                                              residual,
                                              tangent);
+          // The stabilised projection of J onto phi (4.3), (4.7).
+          const double w     = settings.phi_weight,
+                       s_phi = settings.stabilisation_over_shear;
+          for (const unsigned int i : phi_dofs)
+            {
+              const double N_i = geometry.shape_value(i, q);
+              residual[i] += w *
+                             (N_i * (state.phi - state.J) +
+                              s_phi * (N_i - 1.0 / 3.0) * state.phi) *
+                             dV0;
+            }
           if (!tangent)
             continue;
+
+          for (const unsigned int i : phi_dofs)
+            {
+              const double N_i = geometry.shape_value(i, q);
+              for (const unsigned int j : u_dofs)
+                {
+                  const unsigned int  k = fe.system_to_component_index(j).first;
+                  const Tensor<1, 2> &Gj = state.G[j];
+                  (*tangent)(i, j) -=
+                    w * N_i * state.J *
+                    (F_inv_T[k][0] * Gj[0] + F_inv_T[k][1] * Gj[1]) * dV0;
+                }
+              for (const unsigned int j : phi_dofs)
+                (*tangent)(i, j) += w * (N_i + s_phi * (N_i - 1.0 / 3.0)) *
+                                    geometry.shape_value(j, q) * dV0;
+            }
 
           for (const unsigned int i : u_dofs)
             {
@@ -191,6 +256,10 @@ namespace surfin
                   (Gi[0] * m.piola_stress_temperature_derivative[c][0] +
                    Gi[1] * m.piola_stress_temperature_derivative[c][1]) *
                   N_theta[b] * dV0;
+              for (const unsigned int j : phi_dofs)
+                (*tangent)(i, j) +=
+                  (Gi[0] * dP_dphi[c][0] + Gi[1] * dP_dphi[c][1]) *
+                  geometry.shape_value(j, q) * dV0;
             }
           // K^theta u (2.26): only the heat source depends on F.
           if (settings.transformation_heat)
@@ -205,6 +274,11 @@ namespace surfin
                      m.heat_source_deformation_derivative[k][1] * Gj[1]) *
                     dV0;
                 }
+          if (settings.transformation_heat)
+            for (unsigned int a = 0; a < theta_dofs.size(); ++a)
+              for (const unsigned int j : phi_dofs)
+                (*tangent)(theta_dofs[a], j) -=
+                  N_theta[a] * dr_dphi * geometry.shape_value(j, q) * dV0;
         }
     }
 
@@ -223,13 +297,14 @@ namespace surfin
       for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
         {
           point_state(geometry, q, history[q], d, d_old, state);
-          const auto m                   = material.evaluate(state.F,
+          const Tensor<2, 3> F           = material_deformation(state);
+          const auto         m           = material.evaluate(F,
                                            state.theta,
                                            state.old_theta,
                                            history[q].viscous_deformation,
                                            dt,
                                            part);
-          updated[q].F_history           = state.F;
+          updated[q].F_history           = F;
           updated[q].viscous_deformation = m.viscous_deformation;
         }
     }

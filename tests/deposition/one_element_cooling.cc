@@ -22,6 +22,7 @@
 
 #include "../file_tools.h"
 #include "../lumped_cooling_reference.h"
+#include "deposition_test_tools.h"
 
 using namespace surfin;
 
@@ -68,22 +69,7 @@ end
   deposition::DepositionSummary
   run(const std::string &extra, std::ostream &log)
   {
-    dealii::ParameterHandler prm;
-    deposition::DepositionPFEM::declare_parameters(prm);
-    prm.parse_input_from_string(cooling_scene + extra);
-    std::streambuf *const console = std::cout.rdbuf(log.rdbuf());
-    try
-      {
-        deposition::DepositionPFEM solver(prm);
-        const auto                 summary = solver.run();
-        std::cout.rdbuf(console);
-        return summary;
-      }
-    catch (...)
-      {
-        std::cout.rdbuf(console);
-        throw;
-      }
+    return deposition_test::run(cooling_scene + extra, log);
   }
 } // namespace
 

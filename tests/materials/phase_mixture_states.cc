@@ -10,7 +10,9 @@
 // - the heat released by cooling through the melt range against the
 //   enthalpy jump rho_0 [L + (c_mel - c_sol) theta_abs] integrated over
 //   zeta_mel (independent quadrature), for both discretisations of the
-//   melt rate, in small steps and in one step across the range;
+//   melt rate, in small steps and in one step across the range, and the
+//   difference quotient's steps against the change of the internal energy
+//   (exact: the discrete energy balance is conserved);
 // - E_sol(1350 C) = 86.7 GPa, the value the thesis states below (5.51);
 // - bad coefficients give an InputError naming the parameter.
 #include <deal.II/base/parameter_handler.h>
@@ -158,8 +160,8 @@ namespace
         const PhaseMixture law_of_rate(parameters);
         for (const unsigned int n : {400u, 1u})
           {
-            double       released = 0.0;
-            const double dt       = 1.0;
+            double       released = 0.0, energy_change = 0.0;
+            const double dt = 1.0;
             for (unsigned int step = 0; step < n; ++step)
               {
                 const double theta_old =
@@ -173,6 +175,8 @@ namespace
                                                     dt,
                                                     stream);
                 released += r.thermal.heat_source * dt;
+                energy_change += r.thermal.heat_capacity * (theta - theta_old) -
+                                 r.thermal.heat_source * dt;
               }
             std::cout
               << "  "
@@ -188,6 +192,24 @@ namespace
                                                                         : "NO")
                         << ")";
             std::cout << std::endl;
+            // The difference quotient conserves energy: the steps' c_0
+            // (theta - theta_n) - r dt add up to the change of the
+            // internal energy, however the path splits it into sensible
+            // and latent heat.
+            if (rate ==
+                PhaseMixtureParameters::TransformationRate::difference_quotient)
+              {
+                const double exact =
+                  law_of_rate.internal_energy(theta_1, stream) -
+                  law_of_rate.internal_energy(theta_0, stream);
+                std::cout << "    c_0 (theta - theta_n) - r dt summed = the "
+                             "internal energy change to 1e-12: "
+                          << (std::abs(energy_change - exact) <
+                                  1e-12 * std::abs(exact)
+                                ? "yes"
+                                : "NO")
+                          << std::endl;
+              }
           }
       }
   }

@@ -1,8 +1,11 @@
-// The monolithic u-theta TRI3 element of the melt/solid mixture:
+// The monolithic u-theta TRI3 element of the melt/solid mixture (and its
+// u-phi-theta variant):
 // - its tangent (all four blocks: K^uu with inertia, K^u theta, K^theta u
 //   and K^theta theta) against central finite differences of its residual,
 //   updated Lagrangian on B_n with a non-trivial F_n and viscous history,
-//   for a warm solid plate cell and for a stream cell in the melt range;
+//   for a warm solid plate cell and for a stream cell in the melt range,
+//   also for the u-phi-theta element (the chain rule through F~ and the
+//   phi rows);
 // - states with a known answer: a plate cell expanded freely by its
 //   thermal stretch J_thm^(1/3) at a uniform temperature (in all three
 //   directions: the history carries the out-of-plane stretch) has no nodal
@@ -33,10 +36,12 @@ namespace
   struct Cell
   {
     Triangulation<2>  tria;
-    FESystem<2>       fe{FE_SimplexP<2>(1), 2, FE_SimplexP<2>(1), 1};
+    FESystem<2>       fe;
     CellGeometryTable table;
 
-    Cell()
+    /// Components u_x, u_y, theta, and phi if @p mixed.
+    explicit Cell(const bool mixed = false)
+        : fe(FE_SimplexP<2>(1), 2, FE_SimplexP<2>(1), mixed ? 2 : 1)
     {
       const std::vector<Point<2>> vertices = {Point<2>(0.0, 0.0),
                                               Point<2>(0.03, 0.004),
@@ -68,6 +73,8 @@ namespace
             d[i]     = theta[node];
             d_old[i] = old_theta[node];
           }
+        else if (c == 3)
+          d[i] = 0.99 + 0.02 * std::sin(2.3 * i);
         else
           {
             d[i]     = 4e-4 * std::sin(1.7 * i + 0.3);
@@ -83,9 +90,9 @@ namespace
     double error = 0.0, scale = 0.0;
     for (unsigned int j = 0; j < n; ++j)
       {
-        const double h =
-          cell.fe.system_to_component_index(j).first == 2 ? 1e-4 : 1e-9;
-        Vector<double> d_plus = d, d_minus = d;
+        const unsigned int c      = cell.fe.system_to_component_index(j).first;
+        const double       h      = c == 2 ? 1e-4 : c == 3 ? 1e-7 : 1e-9;
+        Vector<double>     d_plus = d, d_minus = d;
         d_plus[j] += h;
         d_minus[j] -= h;
         element.assemble(geometry,
@@ -163,6 +170,31 @@ main()
                 history,
                 {{1380.0, 1405.0, 1440.0}},
                 {{1395.0, 1420.0, 1450.0}});
+
+  // The u-phi-theta element (P1P1 with the temperature): the chain rule
+  // through F~ = (phi / J)^(1/3) F in every block, and the phi rows.
+  {
+    ThermoMechanicalSettings mixed_settings = settings;
+    mixed_settings.mixed                    = true;
+    mixed_settings.stabilisation_over_shear = 0.175;
+    mixed_settings.phi_weight               = 1389.0;
+    const ThermoMechanicalElement mixed(mixed_settings);
+    const Cell                    mixed_cell(true);
+    check_tangent("u-phi-theta: solid plate cell at 900 C",
+                  mixed,
+                  mixed_cell,
+                  plate,
+                  history,
+                  {{880.0, 905.0, 930.0}},
+                  {{870.0, 900.0, 915.0}});
+    check_tangent("u-phi-theta: stream cell in the melt range",
+                  mixed,
+                  mixed_cell,
+                  stream,
+                  history,
+                  {{1380.0, 1405.0, 1440.0}},
+                  {{1395.0, 1420.0, 1450.0}});
+  }
 
   // Re-referenced history: F_n = b_e^(1/2), C_v = I.
   {

@@ -80,6 +80,15 @@ namespace surfin
       /// The output interval at @p time.
       double
       output_interval_at(const double time) const;
+
+      /// The steps from @p time to the end time if every step from one
+      /// with @p time_step on doubled dt up to the maximum time step and
+      /// steps end on output times (from @p next_output_time on): the
+      /// fewest steps the run can still take, for the progress line's ETA.
+      unsigned int
+      steps_to_end(const double time,
+                   const double time_step,
+                   const double next_output_time) const;
     };
 
     /// Key results of a deposition run (summary.json; used by tests).
@@ -107,7 +116,22 @@ namespace surfin
       double bead_half_width = 0.0, bead_height = 0.0;
       /// The wetting angle at the end (degrees, through the bead; -1: no
       /// contact line yet), see bead_wetting_angle().
-      double       wetting_angle  = -1.0;
+      double wetting_angle = -1.0;
+      /// Mass (g per mm of thickness) of the stream at the start, and at
+      /// the end of the stream and of the connection zone (elements that
+      /// join plate and stream, stream material): PFEM remeshing does not
+      /// conserve mass exactly, and the connection zone adds some.
+      double initial_stream_mass = 0.0, stream_mass = 0.0,
+             connection_mass = 0.0;
+      /// The energy balance (mJ per mm of thickness): the internal energy
+      /// (PhaseMixture::internal_energy() over all elements) at the start
+      /// and now, and what crossed the boundary up to now: the external
+      /// volumetric source put in, convection and radiation took out, and
+      /// the fixed temperatures (the heat sink) took out. Without remeshing
+      /// changes and mechanical heat, internal - initial = external -
+      /// surface loss - sink to the solver tolerance.
+      double initial_internal_energy = 0.0, internal_energy = 0.0,
+             external_heat = 0.0, surface_heat_loss = 0.0, sink_heat = 0.0;
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
     };
@@ -125,7 +149,8 @@ namespace surfin
      * retried from the last good state with half the time step.
      *
      * One step, in order:
-     *  1. setup_system(): unknowns (u_x, u_y, theta) at every meshed point,
+     *  1. setup_system(): unknowns (u_x, u_y, theta, and phi for P1P1) at
+     *     every meshed point,
      *     the Dirichlet conditions of the scene, the matrix;
      *  2. solve_step(): Newton iterations of assemble() and an LU solve;
      *  3. accept_step(): the history at the end of the step, the points
@@ -167,14 +192,20 @@ namespace surfin
       dealii::ParameterHandler        &prm;
       std::unique_ptr<DepositionScene> scene;
       solid::ThermoMechanicalElement   element;
-      dealii::FESystem<2>              fe;
-      dealii::Quadrature<2>            quadrature;
-      std::unique_ptr<State>           state;
-      dealii::TimerOutput              computing_timer;
+      /// Unknowns per point (u_x, u_y, theta, and phi if mixed) and per
+      /// cell.
+      const unsigned int     n_components;
+      const unsigned int     dofs_per_cell;
+      dealii::FESystem<2>    fe;
+      dealii::Quadrature<2>  quadrature;
+      std::unique_ptr<State> state;
+      dealii::TimerOutput    computing_timer;
 
       // The system on the mesh of the present step.
-      dealii::types::global_dof_index                             n_dofs = 0;
-      std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
+      dealii::types::global_dof_index n_dofs = 0;
+      /// Per point: its unknowns by component (invalid: not meshed, or no
+      /// such component).
+      std::vector<std::array<dealii::types::global_dof_index, 4>> point_dofs;
       std::vector<dealii::types::global_dof_index> cell_dof_indices;
       /// The part of every cell (from its element group).
       std::vector<materials::PartState> cell_parts;
@@ -187,6 +218,9 @@ namespace surfin
       /// Unknowns now and at the step's start (displacement from the mesh
       /// configuration, temperature), the velocity at the start.
       dealii::Vector<double> solution, old_solution, velocity;
+      /// At the last assembly: the heat flow out through convection and
+      /// radiation, and out through the fixed temperatures (W per mm).
+      double surface_loss_rate = 0.0, sink_rate = 0.0;
       /// The history at the end of the last step at its quadrature points,
       /// waiting for the transfer.
       transfer::QuadratureStates old_states;
@@ -246,6 +280,15 @@ namespace surfin
       /// The bead outline as CSV (segment, x, y) next to the VTU file.
       void
       write_outline(const std::string &file) const;
+      /// The internal energy of all elements at the points' temperatures
+      /// (mJ per mm of thickness).
+      double
+      internal_energy() const;
+      /// The mass of the plate, stream and connection elements (in the
+      /// order of remeshing::ElementGroup): rho_0 of the part times the
+      /// referential volume J_n^-1 dV_n of every quadrature point.
+      std::array<double, 3>
+      group_masses() const;
       /// Per point: the melt fraction at its temperature.
       std::vector<double>
       nodal_melt_fraction() const;

@@ -170,6 +170,59 @@ namespace surfin
     };
 
 
+    /**
+     * A viscous gravity current (Huppert 1982): a rectangle of isothermal
+     * melt, [0, half width] x [0, height] with the symmetry line x = 0,
+     * spreads under gravity over a rigid floor with no slip. The floor is
+     * two rows of fixed points (plate group) under the whole run-out; the
+     * melt's lowest row of points is one seed above it, so that the
+     * connection zone (stream material) fills the bottom layer of the
+     * rectangle from the start. Nothing loses heat and floor and melt start
+     * at the same temperature, above the melt range: the temperature cannot
+     * matter. An independent check of the deposition solver's flow (the
+     * front x_N(t) = 1.411 (g q^3 t / (3 nu))^(1/5) of the similarity
+     * solution).
+     */
+    class GravityCurrentScene : public DepositionScene
+    {
+    public:
+      /// Declares subsection "gravity current".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      FieldCondition
+      condition(const std::uint8_t tags) const override;
+      materials::PartState
+      part(const remeshing::ElementGroup group) const override;
+      bool
+      loses_heat(const std::uint8_t, const std::uint8_t) const override
+      {
+        return false;
+      }
+      double
+      external_heat_source(const double, const double) const override
+      {
+        return 0.0;
+      }
+      bool
+      has_connection_zone() const override
+      {
+        return true;
+      }
+
+    private:
+      double half_width   = 1.0;
+      double height       = 0.5;
+      double seed         = 0.05;
+      double floor_length = 4.0;
+      double temperature  = 1800.0;
+    };
+
+
     /// Declares "scene/type" and the parameters of every scene.
     void
     declare_scene_parameters(dealii::ParameterHandler &prm);

@@ -183,6 +183,17 @@ namespace surfin
                        const double     time_step,
                        const PartState &part) const;
 
+      /**
+       * The caloric internal energy per referential volume (mJ/mm^3) of a
+       * point of @p part at @p theta, from the energies (5.33)-(5.34):
+       * rho_0 [(zeta c_mel + (1 - zeta) c_sol) theta_abs + zeta L_sol /
+       * rho_sol]. With the difference-quotient melt rate, implicit Euler
+       * changes it over a step by exactly the heat put in (no elastic
+       * energies: a body at rest).
+       */
+      double
+      internal_energy(const double theta, const PartState &part) const;
+
       /// zeta_mel(theta) of (5.10).
       double
       melt_fraction(const double theta) const;

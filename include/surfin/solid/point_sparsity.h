@@ -22,16 +22,18 @@ namespace surfin
      * gives for such elements, built directly from the cells instead of
      * through a DynamicSparsityPattern. Every constraint must fix a value
      * (couple no unknowns); throws std::invalid_argument otherwise.
+     * Instantiated for arrays of 3 and 4 unknowns per point.
      */
+    template <std::size_t max_components>
     void
     make_point_sparsity_pattern(
       const std::vector<std::array<unsigned int, 3>> &cells,
-      const std::vector<std::array<dealii::types::global_dof_index, 3>>
-                                              &point_dofs,
-      const unsigned int                       n_components,
-      const dealii::types::global_dof_index    n_dofs,
-      const dealii::AffineConstraints<double> &constraints,
-      dealii::SparsityPattern                 &pattern);
+      const std::vector<std::array<dealii::types::global_dof_index,
+                                   max_components>>  &point_dofs,
+      const unsigned int                              n_components,
+      const dealii::types::global_dof_index           n_dofs,
+      const dealii::AffineConstraints<double>        &constraints,
+      dealii::SparsityPattern                        &pattern);
 
     /**
      * Where the cell matrices go in a matrix of @p pattern: for each cell k

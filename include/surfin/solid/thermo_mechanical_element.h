@@ -53,6 +53,16 @@ namespace surfin
       bool transformation_heat = true;
       /// Body force per unit mass b (gravity).
       dealii::Tensor<1, 2> body_force;
+      /// The u-phi-theta element (P1P1 of section 4.1.2 with the
+      /// temperature): a nodal volume dilatation phi (component 3) sets the
+      /// volume the law sees, F~ = (phi / J)^(1/3) F (4.4), so that the
+      /// isochoric flow of the melt does not lock the linear triangle.
+      bool mixed = false;
+      /// alpha_s^phi / G of the projection stabilisation (4.7) (mixed only).
+      double stabilisation_over_shear = 0.0;
+      /// Factor of the phi equations (a bulk modulus, MPa), so that their
+      /// residual is a force like that of the momentum balance.
+      double phi_weight = 1.0;
     };
 
     /**
@@ -70,6 +80,15 @@ namespace surfin
      * configuration (components 0, 1 of the finite element) and the
      * temperature (component 2). The surface heat loss of the boundary
      * edges is a separate term (thermal::SurfaceHeatLoss).
+     *
+     * With ThermoMechanicalSettings::mixed, component 3 is the nodal volume
+     * dilatation phi with respect to B_0 and the law sees
+     * F~ = (phi / J)^(1/3) F (4.4); the phi equations are the stabilised
+     * projection of J of (4.3), (4.7),
+     *   r^phi_C = w int [N_C (phi - J) + s (N_C - 1/3) phi] dV_0,
+     * with s = alpha_s^phi / G and the weight w; the history holds
+     * F~ (4.5), and the tangent carries the chain rule through F~
+     * (4.17)-(4.21) into dP/dF, dP/dphi, dr_mec/dF and dr_mec/dphi.
      */
     class ThermoMechanicalElement
     {
@@ -122,8 +141,10 @@ namespace surfin
       /// F, theta, theta_n and the referential gradients at point q.
       struct PointState
       {
-        dealii::Tensor<2, 3>              F;
-        double                            theta = 0.0, old_theta = 0.0;
+        dealii::Tensor<2, 3> F;
+        double               theta = 0.0, old_theta = 0.0;
+        /// The nodal dilatation at q (mixed only) and J = det F.
+        double                            phi = 1.0, J = 1.0;
         dealii::Tensor<1, 2>              grad_theta;
         double                            dV0 = 0.0;
         std::vector<dealii::Tensor<1, 2>> G;
@@ -135,6 +156,10 @@ namespace surfin
                   const dealii::Vector<double>  &d,
                   const dealii::Vector<double>  &d_old,
                   PointState                    &state) const;
+
+      /// The deformation the law sees: F, or F~ of (4.4) (mixed).
+      dealii::Tensor<2, 3>
+      material_deformation(const PointState &state) const;
     };
   } // namespace solid
 } // namespace surfin

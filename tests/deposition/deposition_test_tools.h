@@ -1,0 +1,62 @@
+// Helpers of the deposition tests: run the solver on a parameter text with
+// its progress lines captured, and read a history.csv back by column.
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <surfin/deposition/deposition_pfem.h>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace deposition_test
+{
+  /// Runs the deposition solver on the parameters @p text; its progress
+  /// lines go to @p log.
+  inline surfin::deposition::DepositionSummary
+  run(const std::string &text, std::ostream &log)
+  {
+    dealii::ParameterHandler prm;
+    surfin::deposition::DepositionPFEM::declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    std::streambuf *const console = std::cout.rdbuf(log.rdbuf());
+    try
+      {
+        surfin::deposition::DepositionPFEM solver(prm);
+        const auto                         summary = solver.run();
+        std::cout.rdbuf(console);
+        return summary;
+      }
+    catch (...)
+      {
+        std::cout.rdbuf(console);
+        throw;
+      }
+  }
+
+  /// The columns of the history.csv in @p directory, by name.
+  inline std::map<std::string, std::vector<double>>
+  read_history(const std::string &directory)
+  {
+    std::ifstream            history(directory + "/history.csv");
+    std::string              line;
+    std::vector<std::string> names;
+    std::getline(history, line);
+    std::stringstream header(line);
+    for (std::string name; std::getline(header, name, ',');)
+      names.push_back(name);
+    std::map<std::string, std::vector<double>> columns;
+    while (std::getline(history, line))
+      {
+        std::stringstream row(line);
+        std::string       entry;
+        for (unsigned int c = 0; std::getline(row, entry, ','); ++c)
+          columns[names[c]].push_back(std::stod(entry));
+      }
+    return columns;
+  }
+} // namespace deposition_test
