@@ -78,6 +78,18 @@ def outline_at(folder, when):
     return float(t), list(segments.values())
 
 
+def energy_balance_error(summary):
+    """|change of the internal energy - heat crossed| relative to the heat that left (remeshing
+    and the mechanical heat source make it inexact in a flowing run), as text."""
+    try:
+        change = summary["internal_energy"] - summary["initial_internal_energy"]
+        left = summary["surface_heat_loss"] + summary["sink_heat"]
+        crossed = summary["external_heat"] - left
+        return f"{abs(change - crossed) / abs(left):.2e}"
+    except (KeyError, ZeroDivisionError):
+        return "-"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("study", choices=sorted(STUDIES))
@@ -109,7 +121,8 @@ def main():
                     summary = json.load(file)
             reached = summary.get("final_time", 0.0)
             rows.append((label, wall, summary, process.returncode == 0))
-            print(f"{label}: {'reached' if process.returncode == 0 else 'stopped at'} t = {reached:g} ms, "
+            reason = "" if process.returncode == 0 else f" ({summary.get('stop_reason', 'no summary')})"
+            print(f"{label}: {'reached' if process.returncode == 0 else 'stopped at'} t = {reached:g} ms{reason}, "
                   f"{wall:.0f} s, {summary.get('steps', 0)} steps, {summary.get('rollbacks', 0)} rollbacks",
                   flush=True)
             if os.path.exists(os.path.join(folder, "solution.pvd")):
@@ -119,8 +132,8 @@ def main():
                     ax.plot(xs, ys, color=f"C{k}", lw=1, label=f"{label} (t = {t:g} ms)" if s == 0 else None)
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_aspect("equal")
-    ax.set_xlim(0, 1.6)
-    ax.set_ylim(-0.05, 0.9)
+    ax.set_xlim(0, 2.0)
+    ax.set_ylim(-0.05, 1.1)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.legend(fontsize=8)
@@ -139,14 +152,15 @@ def main():
                  f"Elliptical stream to t = {end:g} ms{common}, one run after the other, Release, 2 cores.\n\n"
                  "| variant | reached t (ms) | wall time (s) | steps | rollbacks | Newton | bead half width (mm) "
                  "| bead height (mm) | wetting angle (deg) | stream mass / initial | connection mass / initial "
-                 "|\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+                 "| energy balance error |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for label, wall, summary, completed in rows:
             md.write(f"| {label} | {summary.get('final_time', 0):g}{'' if completed else ' (stopped)'} | {wall:.0f} "
                      f"| {summary.get('steps', 0)} | {summary.get('rollbacks', 0)} "
                      f"| {summary.get('newton_iterations', 0)} | {summary.get('bead_half_width', 0):.4f} "
                      f"| {summary.get('bead_height', 0):.4f} | {summary.get('wetting_angle_degrees', -1):.1f} "
                      f"| {summary.get('stream_mass', 0) / summary.get('initial_stream_mass', 1):.4f} "
-                     f"| {summary.get('connection_mass', 0) / summary.get('initial_stream_mass', 1):.4f} |\n")
+                     f"| {summary.get('connection_mass', 0) / summary.get('initial_stream_mass', 1):.4f} "
+                     f"| {energy_balance_error(summary)} |\n")
         md.write(f"\n![outlines](ded_deposition_{name}.png)\n")
 
 
