@@ -3,13 +3,12 @@
 // exit code (issue 13: unknown part index, Delta theta <= 0, a stream that
 // starts inside the plate, negative emissivity, a stream the seed cannot
 // resolve).
-#include <surfin/base/application.h>
-#include <surfin/deposition/deposition_pfem.h>
-
 #include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include "deposition_test_tools.h"
 
 namespace
 {
@@ -21,22 +20,7 @@ namespace
     std::ofstream(file) << "subsection output\n  set directory = out\nend\n"
                         << content;
     std::cout << "--- " << title << std::endl;
-    std::vector<std::string> arguments = {"ded_deposition", file};
-    std::vector<char *>      argv;
-    for (auto &a : arguments)
-      argv.push_back(a.data());
-    const int code = surfin::run_application(
-      argv.size(),
-      argv.data(),
-      "ded_deposition",
-      [](dealii::ParameterHandler &prm) {
-        surfin::deposition::DepositionPFEM::declare_parameters(prm);
-      },
-      [](dealii::ParameterHandler &prm) {
-        surfin::deposition::DepositionPFEM deposition(prm);
-        deposition.run();
-        std::cout << "(the run went through)" << std::endl;
-      });
+    const int code = deposition_test::run_program({file});
     std::cout << "exit code " << code << std::endl;
   }
 } // namespace

@@ -4,6 +4,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <surfin/base/application.h>
 #include <surfin/deposition/deposition_pfem.h>
 
 #include <fstream>
@@ -36,6 +37,27 @@ namespace deposition_test
         std::cout.rdbuf(console);
         throw;
       }
+  }
+
+  /// The ded_deposition program (its main) on the command-line
+  /// @p arguments, without the program name; returns the exit code.
+  inline int
+  run_program(std::vector<std::string> arguments)
+  {
+    arguments.insert(arguments.begin(), "ded_deposition");
+    std::vector<char *> argv;
+    for (auto &a : arguments)
+      argv.push_back(a.data());
+    return surfin::run_application(
+      argv.size(),
+      argv.data(),
+      "ded_deposition",
+      [](dealii::ParameterHandler &prm) {
+        surfin::deposition::DepositionPFEM::declare_parameters(prm);
+      },
+      [](dealii::ParameterHandler &prm) {
+        surfin::deposition::DepositionPFEM(prm).run();
+      });
   }
 
   /// The columns of the history.csv in @p directory, by name.

@@ -10,9 +10,6 @@
 // every 10 outputs, so that the stop falls between them.
 #include <deal.II/base/multithread_info.h>
 
-#include <surfin/base/application.h>
-#include <surfin/deposition/deposition_pfem.h>
-
 #include <sys/types.h>
 #include <sys/wait.h>
 
@@ -28,6 +25,8 @@
 #include <thread>
 #include <unistd.h>
 #include <vector>
+
+#include "deposition_test_tools.h"
 
 namespace
 {
@@ -56,8 +55,7 @@ namespace
       (std::filesystem::path(__FILE__).parent_path() /
        "../../parameter_files/ded_deposition/gravity_current.prm")
         .string();
-    std::vector<std::string> arguments = {"ded_deposition",
-                                          scene,
+    std::vector<std::string> arguments = {scene,
                                           "--output",
                                           directory,
                                           "--set",
@@ -68,21 +66,9 @@ namespace
                                           "output/print timing=false"};
     if (resume)
       arguments.insert(arguments.end(), {"--set", "restart/resume=true"});
-    std::vector<char *> argv;
-    for (auto &a : arguments)
-      argv.push_back(a.data());
     std::ostringstream    log;
     std::streambuf *const console = std::cout.rdbuf(log.rdbuf());
-    const int             code    = surfin::run_application(
-      argv.size(),
-      argv.data(),
-      "ded_deposition",
-      [](dealii::ParameterHandler &prm) {
-        surfin::deposition::DepositionPFEM::declare_parameters(prm);
-      },
-      [](dealii::ParameterHandler &prm) {
-        surfin::deposition::DepositionPFEM(prm).run();
-      });
+    const int             code    = deposition_test::run_program(arguments);
     std::cout.rdbuf(console);
     return code;
   }
