@@ -428,6 +428,16 @@ namespace surfin
 
 
     double
+    DepositionPFEM::referential_volume(const std::size_t  cell,
+                                       const unsigned int q) const
+    {
+      return cell_geometry.cell(cell).JxW(q) /
+             determinant(
+               state->history[cell * quadrature.size() + q].F_history);
+    }
+
+
+    double
     DepositionPFEM::internal_energy() const
     {
       const auto &s     = *state;
@@ -435,19 +445,16 @@ namespace surfin
       const auto &law   = element.law();
       double      U     = 0.0;
       for (std::size_t k = 0; k < cells.size(); ++k)
-        {
-          const auto geometry = cell_geometry.cell(k);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            {
-              const auto  &xi = quadrature.point(q);
-              const double theta =
-                (1.0 - xi[0] - xi[1]) * s.cloud.temperature[cells[k][0]] +
-                xi[0] * s.cloud.temperature[cells[k][1]] +
-                xi[1] * s.cloud.temperature[cells[k][2]];
-              U += law.internal_energy(theta, cell_parts[k]) * geometry.JxW(q) /
-                   determinant(s.history[k * quadrature.size() + q].F_history);
-            }
-        }
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          {
+            const auto  &xi = quadrature.point(q);
+            const double theta =
+              (1.0 - xi[0] - xi[1]) * s.cloud.temperature[cells[k][0]] +
+              xi[0] * s.cloud.temperature[cells[k][1]] +
+              xi[1] * s.cloud.temperature[cells[k][2]];
+            U += law.internal_energy(theta, cell_parts[k]) *
+                 referential_volume(k, q);
+          }
       return U;
     }
 
@@ -457,22 +464,16 @@ namespace surfin
     {
       const auto           &s     = *state;
       const auto           &cells = s.mesh.cells;
-      const auto           &law   = parameters.element.material;
       std::array<double, 3> mass  = {{0.0, 0.0, 0.0}};
       for (std::size_t k = 0; k < cells.size(); ++k)
         {
-          const double rho      = cell_parts[k].initial_phase ==
-                                 materials::PartState::InitialPhase::solid
-                                    ? law.solid.density
-                                    : law.melt.density;
-          const auto   geometry = cell_geometry.cell(k);
+          const double rho = element.law().density(cell_parts[k]);
           double      &m =
             mass[static_cast<unsigned int>(
                    remeshing::element_group(cells[k], s.cloud.group)) -
                  1];
           for (unsigned int q = 0; q < quadrature.size(); ++q)
-            m += rho * geometry.JxW(q) /
-                 determinant(s.history[k * quadrature.size() + q].F_history);
+            m += rho * referential_volume(k, q);
         }
       return mass;
     }
@@ -525,13 +526,8 @@ namespace surfin
       // What crossed the boundary in the step (of the converged state).
       double reference_volume = 0.0;
       for (std::size_t k = 0; k < s.mesh.cells.size(); ++k)
-        {
-          const auto geometry = cell_geometry.cell(k);
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
-            reference_volume +=
-              geometry.JxW(q) /
-              determinant(s.history[k * quadrature.size() + q].F_history);
-        }
+        for (unsigned int q = 0; q < quadrature.size(); ++q)
+          reference_volume += referential_volume(k, q);
       s.results.external_heat +=
         scene->external_heat_source(s.time, s.time + dt) * reference_volume *
         dt;

@@ -273,17 +273,16 @@ namespace surfin
     GravityCurrentScene::parse_parameters(dealii::ParameterHandler &prm)
     {
       in_subsection(prm, "scene/gravity current", [&]() {
-        seed         = get_positive_double(prm, "seed");
-        half_width   = get_positive_double(prm, "half width");
-        height       = get_positive_double(prm, "height");
-        floor_length = get_positive_double(prm, "floor length");
-        temperature  = prm.get_double("temperature");
-        whole_seeds(half_width, seed, "half width");
+        seed                   = get_positive_double(prm, "seed");
+        half_width             = get_positive_double(prm, "half width");
+        height                 = get_positive_double(prm, "height");
+        floor_length           = get_positive_double(prm, "floor length");
+        temperature            = prm.get_double("temperature");
+        const unsigned int n_x = whole_seeds(half_width, seed, "half width");
         require_parameter(whole_seeds(height, seed, "height") >= 2,
                           "height",
                           "must be at least two seeds");
-        require_parameter(whole_seeds(floor_length, seed, "floor length") >
-                            whole_seeds(half_width, seed, "half width"),
+        require_parameter(whole_seeds(floor_length, seed, "floor length") > n_x,
                           "floor length",
                           "must exceed the half width");
       });

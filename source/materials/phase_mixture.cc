@@ -183,6 +183,15 @@ namespace surfin
                0.25 * K * ((J_e * J_e - 1.0) - 2.0 * log(J_e));
       }
 
+      /// rho_0 of @p part: that of the phase it starts in.
+      double
+      part_density(const PhaseMixtureParameters &p, const PartState &part)
+      {
+        return part.initial_phase == PartState::InitialPhase::solid
+                 ? p.solid.density
+                 : p.melt.density;
+      }
+
       /// The temperature-only part of the law: melt fraction (5.10) and its
       /// rate, the part's density and volume fractions (Algorithm 3, lines
       /// 4-11 and 27), heat capacity (5.42 without chi), conductivity
@@ -230,9 +239,7 @@ namespace surfin
         else
           c.zeta_rate =
             (c.zeta_mel - zeta(Number(old_temperature))) / time_step;
-        c.density = part.initial_phase == PartState::InitialPhase::solid
-                      ? solid.density
-                      : melt.density;
+        c.density = part_density(p, part);
         c.xi_mel  = c.zeta_mel * c.density / melt.density;
         c.xi_sol  = (1.0 - c.zeta_mel) * c.density / solid.density;
         c.heat_capacity =
@@ -467,19 +474,23 @@ namespace surfin
 
 
     double
+    PhaseMixture::density(const PartState &part) const
+    {
+      return part_density(coefficients, part);
+    }
+
+
+    double
     PhaseMixture::internal_energy(const double     theta,
                                   const PartState &part) const
     {
       const auto  &melt  = coefficients.melt;
       const auto  &solid = coefficients.solid;
       const double zeta  = melt_fraction(theta);
-      const double rho_0 = part.initial_phase == PartState::InitialPhase::solid
-                             ? solid.density
-                             : melt.density;
-      return rho_0 * ((zeta * melt.specific_heat_capacity +
-                       (1.0 - zeta) * solid.specific_heat_capacity) *
-                        (theta - coefficients.absolute_zero) +
-                      zeta * solid.specific_latent_heat);
+      return density(part) * ((zeta * melt.specific_heat_capacity +
+                               (1.0 - zeta) * solid.specific_heat_capacity) *
+                                (theta - coefficients.absolute_zero) +
+                              zeta * solid.specific_latent_heat);
     }
 
 

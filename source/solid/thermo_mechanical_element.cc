@@ -134,8 +134,10 @@ namespace surfin
             {
               throw StepFailure(failure.what());
             }
-          const double dV0     = state.dV0;
-          const auto   F_inv_T = transpose(invert(state.F));
+          const double dV0 = state.dV0;
+          // F^-T enters only the phi terms.
+          const Tensor<2, 3> F_inv_T =
+            settings.mixed ? transpose(invert(state.F)) : Tensor<2, 3>();
           // Derivatives in phi of P and r_mec (mixed only); dP/dF and
           // d r_mec / dF become those in F through F~ (4.17)-(4.21).
           Tensor<2, 3> dP_dphi;

@@ -7,6 +7,7 @@
 #include <surfin/base/application.h>
 #include <surfin/deposition/deposition_pfem.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -16,6 +17,15 @@
 
 namespace deposition_test
 {
+  /// The shipped scene parameter_files/ded_deposition/@p name.prm.
+  inline std::string
+  scene_file(const std::string &name)
+  {
+    return (std::filesystem::path(__FILE__).parent_path() /
+            "../../parameter_files/ded_deposition" / (name + ".prm"))
+      .string();
+  }
+
   /// Runs the deposition solver on the parameters @p text; its progress
   /// lines go to @p log.
   inline surfin::deposition::DepositionSummary

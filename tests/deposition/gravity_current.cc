@@ -2,7 +2,7 @@
 // viscous gravity current of parameter_files/ded_deposition/gravity_current.prm
 // (an isothermal melt rectangle spreading over a rigid floor with no slip)
 // against the front of Huppert's similarity solution (J. Fluid Mech. 121
-// (1982) 43-58, eq. (2.22) with eta_N = 1.411),
+// (1982) 43-58; eta_N = 1.411 for the two-dimensional current),
 //   x_N(t) = 1.411 (g q^3 t / (3 nu))^(1/5),
 // with nu = eta / rho and eta = 2 eta_v (the shear viscosity of the melt,
 // tests/materials/maxwell_melt). After the initial slump (t >= 2e6 ms,
@@ -14,7 +14,6 @@
 #include <deal.II/base/multithread_info.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -31,11 +30,8 @@ namespace
   std::map<std::string, std::vector<double>>
   run(const std::string &directory, const std::string &extra, std::ostream &log)
   {
-    const auto scene =
-      std::filesystem::path(__FILE__).parent_path() /
-      "../../parameter_files/ded_deposition/gravity_current.prm";
     deposition_test::run(
-      "include " + scene.string() +
+      "include " + deposition_test::scene_file("gravity_current") +
         "\nsubsection output\n set directory = " + directory +
         "\n set vtu every = 0\n set print timing = false\nend\n" + extra,
       log);

@@ -51,11 +51,8 @@ namespace
   int
   run(const std::string &directory, const bool resume)
   {
-    const std::string scene =
-      (std::filesystem::path(__FILE__).parent_path() /
-       "../../parameter_files/ded_deposition/gravity_current.prm")
-        .string();
-    std::vector<std::string> arguments = {scene,
+    std::vector<std::string> arguments = {deposition_test::scene_file(
+                                            "gravity_current"),
                                           "--output",
                                           directory,
                                           "--set",

@@ -280,6 +280,10 @@ namespace surfin
       /// The bead outline as CSV (segment, x, y) next to the VTU file.
       void
       write_outline(const std::string &file) const;
+      /// dV_0 = J_n^-1 dV_n of quadrature point @p q of @p cell (the
+      /// volume in B_0 that the elements integrate over).
+      double
+      referential_volume(const std::size_t cell, const unsigned int q) const;
       /// The internal energy of all elements at the points' temperatures
       /// (mJ per mm of thickness).
       double

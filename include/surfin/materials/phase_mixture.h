@@ -183,6 +183,11 @@ namespace surfin
                        const double     time_step,
                        const PartState &part) const;
 
+      /// The referential mass density rho_0 of @p part: that of the phase
+      /// it starts in (PhaseMixtureResponse::density).
+      double
+      density(const PartState &part) const;
+
       /**
        * The caloric internal energy per referential volume (mJ/mm^3) of a
        * point of @p part at @p theta, from the energies (5.33)-(5.34):
