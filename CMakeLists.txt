@@ -19,7 +19,7 @@ find_package(CGAL REQUIRED)
 # The library: the modules under source/ are compiled into one shared library.
 # A developer working on a few modules can build just those (and their tests),
 # e.g. -DSURFIN_MODULES="base;remeshing"; the applications need all of them.
-set(SURFIN_ALL_MODULES base materials thermal remeshing transfer solid wear deposition)
+set(SURFIN_ALL_MODULES base materials thermal remeshing transfer contact solid wear deposition)
 set(SURFIN_MODULES "" CACHE STRING "Library modules to build (empty: all)")
 if("${SURFIN_MODULES}" STREQUAL "")
   set(SURFIN_MODULES ${SURFIN_ALL_MODULES})

@@ -327,6 +327,96 @@ namespace surfin
     }
 
 
+    void
+    ElementKernel::centre_stress(
+      const std::array<dealii::Point<2>, 3>                      &X,
+      const QuadratureHistory                                    &history,
+      const std::array<Tensor<1, 2>, 3>                          &du,
+      const std::array<double, 3>                                &phi,
+      dealii::SymmetricTensor<2, 2>                              &sigma,
+      std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> *d_sigma)
+      const
+    {
+      // Gradients of the linear shape functions on B_n.
+      const double area2 = (X[1][0] - X[0][0]) * (X[2][1] - X[0][1]) -
+                           (X[2][0] - X[0][0]) * (X[1][1] - X[0][1]);
+      std::array<Tensor<1, 2>, 3> grad_N;
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          const dealii::Point<2> &p = X[(a + 1) % 3], &q = X[(a + 2) % 3];
+          grad_N[a][0]              = (p[1] - q[1]) / area2;
+          grad_N[a][1]              = (q[0] - p[0]) / area2;
+        }
+
+      // F = F_n + sum_a du_a (x) G_a with G_a = F_n^T grad N_a, as in
+      // kinematics().
+      const Tensor<2, 3>         &F_n = history.F_history;
+      std::array<Tensor<1, 2>, 3> G;
+      Tensor<2, 3>                F = F_n;
+      for (unsigned int a = 0; a < 3; ++a)
+        for (unsigned int L = 0; L < 2; ++L)
+          {
+            G[a][L] = grad_N[a][0] * F_n[0][L] + grad_N[a][1] * F_n[1][L];
+            for (unsigned int c = 0; c < 2; ++c)
+              F[c][L] += du[a][c] * G[a][L];
+          }
+      const double J = determinant(F);
+      if (!(J > 0.0) || !std::isfinite(J))
+        throw StepFailure("J = det F <= 0 at a contact element's base");
+      const bool   mixed    = settings_.type == ElementType::p1p1;
+      const double phi_mean = (phi[0] + phi[1] + phi[2]) / 3.0;
+      if (mixed && !(phi_mean > 0.0))
+        throw StepFailure("phi <= 0 at a contact element's base");
+      const double       scale = mixed ? std::cbrt(phi_mean / J) : 1.0;
+      const Tensor<2, 3> F_m   = scale * F;
+
+      Tensor<2, 3> P;
+      Tensor<4, 3> A;
+      material_stress(F_m, history, P, d_sigma ? &A : nullptr, nullptr);
+      const double       J_m     = determinant(F_m);
+      const Tensor<2, 3> sigma_3 = P * transpose(F_m) / J_m;
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = i; j < 2; ++j)
+          sigma[i][j] = sigma_3[i][j];
+      if (!d_sigma)
+        return;
+
+      // d sigma = (A : dF_m F_m^T + P dF_m^T) / J_m - sigma (F_m^-T : dF_m).
+      const Tensor<2, 3> F_inv_T   = transpose(invert(F));
+      const Tensor<2, 3> F_m_inv_T = transpose(invert(F_m));
+      const auto         d_sigma_of = [&](const Tensor<2, 3> &dF_m) {
+        const Tensor<2, 3> dP = dealii::double_contract<2, 0, 3, 1>(A, dF_m);
+        const Tensor<2, 3> d_sigma3 =
+          (dP * transpose(F_m) + P * transpose(dF_m)) / J_m -
+          sigma_3 * scalar_product(F_m_inv_T, dF_m);
+        dealii::SymmetricTensor<2, 2> result;
+        for (unsigned int i = 0; i < 2; ++i)
+          for (unsigned int j = i; j < 2; ++j)
+            result[i][j] = d_sigma3[i][j];
+        return result;
+      };
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          for (unsigned int c = 0; c < 2; ++c)
+            {
+              Tensor<2, 3> dF;
+              for (unsigned int L = 0; L < 2; ++L)
+                dF[c][L] = G[a][L];
+              // (4.4): F~ = (phi / J)^(1/3) F.
+              const Tensor<2, 3> dF_m =
+                mixed ? Tensor<2, 3>(scale * dF - F_m *
+                                                    scalar_product(F_inv_T, dF) /
+                                                    3.0) :
+                        dF;
+              (*d_sigma)[a][c] = d_sigma_of(dF_m);
+            }
+          (*d_sigma)[a][2] =
+            mixed ? d_sigma_of(F_m / (9.0 * phi_mean)) :
+                    dealii::SymmetricTensor<2, 2>();
+        }
+    }
+
+
     CellResults
     ElementKernel::cell_results(
       const CellGeometry                                  &geometry,

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deal.II/base/quadrature.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -132,6 +133,29 @@ namespace surfin
       cell_results(const CellGeometry &geometry,
                    const std::vector<QuadratureHistory>::const_iterator history,
                    const dealii::Vector<double> &d) const;
+
+      /**
+       * The in-plane Cauchy stress at the centre of a cell, to which the
+       * contact domain method couples its multipliers (4.39), (4.40), and
+       * its derivatives with respect to the corner unknowns. As the thesis
+       * does (section 4.2.3, remark): the incremental deformation of the
+       * corners' linear interpolation (TRI6: the corners only) with the
+       * history of the first quadrature point; P1P1: F~ of (4.4) with the
+       * mean phi of the corners. @p X are the corner placements on B_n,
+       * @p du their incremental displacements, @p phi their phi (P1P1 only).
+       * @p d_sigma, if not null, receives d sigma / d(unknown c of corner a)
+       * in (*d_sigma)[a][c], c = 0, 1 displacement, c = 2 phi (0 for other
+       * elements). Throws StepFailure where J <= 0 or the return map fails.
+       */
+      void
+      centre_stress(
+        const std::array<dealii::Point<2>, 3>                      &X,
+        const QuadratureHistory                                    &history,
+        const std::array<dealii::Tensor<1, 2>, 3>                  &du,
+        const std::array<double, 3>                                &phi,
+        dealii::SymmetricTensor<2, 2>                              &sigma,
+        std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> *d_sigma)
+        const;
 
       const ElementSettings &
       settings() const

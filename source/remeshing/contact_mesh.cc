@@ -1,0 +1,281 @@
+#include <deal.II/base/exceptions.h>
+
+#include <surfin/base/input_error.h>
+#include <surfin/remeshing/alpha_shape_mesher.h>
+#include <surfin/remeshing/contact_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+
+namespace surfin
+{
+  namespace remeshing
+  {
+    void
+    ContactMeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("alpha",
+                        "6",
+                        dealii::Patterns::Double(0),
+                        "alpha of the reverse alpha test of the contact "
+                        "mesh (section 4.3.4): contact triangles with a "
+                        "circumradius above alpha l_char^glob (4.49) in the "
+                        "shrunk placements are dropped. The thesis uses 6.");
+      prm.declare_entry(
+        "size measure",
+        "base distance",
+        dealii::Patterns::Selection("base distance|circumradius"),
+        "What the reverse alpha test compares with alpha l_char^glob. "
+        "circumradius: the test (2.53) as in the thesis; the flat triangles "
+        "of a closed contact have a circumradius of about L^2 / (8 gap) and "
+        "fail it where the shrunk gap is small, which leaves holes in the "
+        "contact mesh. base distance: the distance of the opposite node from "
+        "the base side, which is small exactly where the bodies are close "
+        "(tests/remeshing/contact_mesh compares both).");
+      prm.declare_entry("initial shrinkage",
+                        "0.01",
+                        dealii::Patterns::Double(0),
+                        "First depth by which the boundary points move "
+                        "inwards for the contact CDT, as a fraction of the "
+                        "local element height (the thesis: 1/100); doubled "
+                        "until the CDT succeeds.");
+      prm.declare_entry("maximum doublings",
+                        "8",
+                        dealii::Patterns::Integer(0, 30),
+                        "How often the shrinkage doubles before the contact "
+                        "mesh generation fails (the step is then repeated "
+                        "with a smaller time step).");
+      prm.declare_entry("self contact",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "Whether contact triangles may join a body to "
+                        "itself (section 4.3.5).");
+    }
+
+
+    void
+    ContactMeshParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      alpha             = prm.get_double("alpha");
+      initial_shrinkage = prm.get_double("initial shrinkage");
+      max_doublings     = prm.get_integer("maximum doublings");
+      self_contact      = prm.get_bool("self contact");
+      size_measure      = prm.get("size measure") == "circumradius" ?
+                            ContactSizeMeasure::circumradius :
+                            ContactSizeMeasure::base_distance;
+      require_parameter(alpha > 0.0, "alpha", "must be positive");
+      require_parameter(initial_shrinkage > 0.0 && initial_shrinkage < 0.5,
+                        "initial shrinkage",
+                        "must lie in (0, 0.5): the shrunk boundary must stay "
+                        "inside its cells");
+    }
+
+
+    namespace
+    {
+      std::uint64_t
+      edge_key(const unsigned int a, const unsigned int b)
+      {
+        return (std::uint64_t(std::min(a, b)) << 32) | std::max(a, b);
+      }
+
+      /// A boundary edge a -> b of the bulk mesh (body on its left).
+      struct BoundaryEdge
+      {
+        unsigned int a, b;
+        unsigned int cell;
+        Vector2      normal;
+        double       height;
+      };
+    } // namespace
+
+
+    ContactMesh
+    generate_contact_mesh(const std::vector<Point2>       &X,
+                          const Mesh                      &bulk,
+                          const std::vector<unsigned int> &body,
+                          const ContactMeshParameters     &parameters)
+    {
+      // The bulk cell of each directed cell edge (cells are
+      // counter-clockwise, so a boundary edge a -> b is an edge a -> b of
+      // its cell).
+      std::map<std::pair<unsigned int, unsigned int>, unsigned int> owner;
+      for (unsigned int c = 0; c < bulk.cells.size(); ++c)
+        for (unsigned int k = 0; k < 3; ++k)
+          owner[{bulk.cells[c][k], bulk.cells[c][(k + 1) % 3]}] = c;
+
+      // Boundary edges with outward normal and the height of their cell;
+      // boundary points with their local index.
+      std::vector<BoundaryEdge>              edges;
+      std::map<std::uint64_t, unsigned int>  edge_index;
+      std::vector<unsigned int>              points;
+      std::map<unsigned int, unsigned int>   local;
+      for (const auto &[a, b] : bulk.boundary_edges)
+        {
+          BoundaryEdge edge;
+          edge.a                 = a;
+          edge.b                 = b;
+          edge.cell              = owner.at({a, b});
+          const Vector2 t        = X[b] - X[a];
+          const double  length   = t.norm();
+          edge.normal            = Vector2({t[1] / length, -t[0] / length});
+          const auto   &cell     = bulk.cells[edge.cell];
+          const Point2 &p0 = X[cell[0]], &p1 = X[cell[1]], &p2 = X[cell[2]];
+          const double  area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
+                               (p2[0] - p0[0]) * (p1[1] - p0[1]);
+          edge.height = area2 / length;
+          edge_index[edge_key(a, b)] = edges.size();
+          edges.push_back(edge);
+          for (const unsigned int p : {a, b})
+            if (local.emplace(p, points.size()).second)
+              points.push_back(p);
+        }
+
+      // Vertex normals (mean of the adjacent edges' normals) and the
+      // smallest adjacent element height.
+      const unsigned int   n = points.size();
+      std::vector<Vector2> normal(n);
+      std::vector<double>  height(n, std::numeric_limits<double>::max());
+      std::vector<std::array<unsigned int, 2>> constraints;
+      for (const auto &edge : edges)
+        {
+          const unsigned int a = local[edge.a], b = local[edge.b];
+          constraints.push_back({{a, b}});
+          for (const unsigned int p : {a, b})
+            {
+              normal[p] += edge.normal;
+              height[p] = std::min(height[p], edge.height);
+            }
+        }
+      for (auto &v : normal)
+        v /= std::max(v.norm(), 1e-300);
+
+      ContactMesh                              result;
+      std::vector<Point2>                      Y(n);
+      std::vector<std::array<unsigned int, 3>> triangles;
+      double                                   s       = parameters.initial_shrinkage;
+      bool                                     success = false;
+      for (unsigned int k = 0; k <= parameters.max_doublings && !success;
+           ++k, s *= 2.0)
+        {
+          for (unsigned int p = 0; p < n; ++p)
+            Y[p] = X[points[p]] - s * height[p] * normal[p];
+          try
+            {
+              triangles = constrained_delaunay_cells(Y, constraints);
+            }
+          catch (const std::runtime_error &)
+            {
+              continue;
+            }
+          catch (const dealii::ExceptionBase &)
+            {
+              // Two shrunk points coincide.
+              continue;
+            }
+          // A constraint that runs through a point is split there: the
+          // boundary edge is then no edge of the CDT.
+          std::set<std::uint64_t> cdt_edges;
+          for (const auto &t : triangles)
+            for (unsigned int i = 0; i < 3; ++i)
+              cdt_edges.insert(edge_key(t[i], t[(i + 1) % 3]));
+          success = std::all_of(constraints.begin(),
+                                constraints.end(),
+                                [&](const std::array<unsigned int, 2> &e) {
+                                  return cdt_edges.count(
+                                           edge_key(e[0], e[1])) == 1;
+                                });
+          if (success)
+            result.shrinkage = s;
+        }
+      if (!success)
+        throw ContactMeshFailure(
+          "no contact mesh: the shrunk boundaries still cross after " +
+          std::to_string(parameters.max_doublings) +
+          " doublings of the shrinkage");
+
+      // The filters of section 4.3.4.
+      std::vector<std::pair<unsigned int, unsigned int>> candidates;
+      for (unsigned int t = 0; t < triangles.size(); ++t)
+        {
+          const auto  &tri = triangles[t];
+          unsigned int n_boundary = 0, base = 0, opposite = 0;
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              const auto it = edge_index.find(
+                edge_key(points[tri[i]], points[tri[(i + 1) % 3]]));
+              if (it != edge_index.end())
+                {
+                  ++n_boundary;
+                  base     = it->second;
+                  opposite = tri[(i + 2) % 3];
+                }
+            }
+          if (n_boundary != 1)
+            continue;
+          const BoundaryEdge &edge = edges[base];
+          const unsigned int  a = local[edge.a], b = local[edge.b];
+          // The normal of the shrunk base side, outward as the boundary is
+          // oriented (the thesis takes its sign from the mean of the vertex
+          // normals, which is the same for a boundary that is not folded).
+          const Vector2 outward({Y[b][1] - Y[a][1], Y[a][0] - Y[b][0]});
+          const Point2  middle = Y[a] + 0.5 * (Y[b] - Y[a]);
+          if (!((Y[opposite] - middle) * outward > 0.0))
+            continue;
+          if (!parameters.self_contact &&
+              body[points[opposite]] == body[edge.a])
+            continue;
+          candidates.emplace_back(base, opposite);
+        }
+
+      // (4.49) from the candidates' base sides: the surface mesh of the
+      // bodies where they may touch. (The candidates' other edges span the
+      // gap, so that l_char would grow with it and the test would keep the
+      // triangles across any gap.)
+      std::set<unsigned int> bases;
+      for (const auto &candidate : candidates)
+        bases.insert(candidate.first);
+      if (bases.empty())
+        return result;
+      double sum = 0.0, shortest = std::numeric_limits<double>::max();
+      for (const unsigned int base : bases)
+        {
+          const double length =
+            (Y[local[edges[base].b]] - Y[local[edges[base].a]]).norm();
+          sum += length;
+          shortest = std::min(shortest, length);
+        }
+      result.characteristic_length =
+        (2.0 * sum / bases.size() + shortest) / 3.0;
+
+      for (const auto &[base, c] : candidates)
+        {
+          const BoundaryEdge &edge = edges[base];
+          const Point2 &y_a = Y[local[edge.a]], &y_b = Y[local[edge.b]];
+          double        size;
+          if (parameters.size_measure == ContactSizeMeasure::circumradius)
+            size = circumradius(y_a, y_b, Y[c]);
+          else
+            {
+              // Distance of c from the base segment.
+              const Vector2 l = y_b - y_a;
+              const double  t =
+                std::clamp((Y[c] - y_a) * l / (l * l), 0.0, 1.0);
+              size = (Y[c] - (y_a + t * l)).norm();
+            }
+          if (size > parameters.alpha * result.characteristic_length)
+            continue;
+          result.cells.push_back({{edge.a, edge.b, points[c]}, edge.cell});
+        }
+      std::sort(result.cells.begin(),
+                result.cells.end(),
+                [](const ContactCell &x, const ContactCell &y) {
+                  return x.nodes < y.nodes;
+                });
+      return result;
+    }
+  } // namespace remeshing
+} // namespace surfin
