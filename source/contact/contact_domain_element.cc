@@ -128,14 +128,24 @@ namespace surfin
 
     ContactStatus
     ContactDomainElement::indicated_status(const ContactQuantities &q,
-                                           const double             mu)
+                                           const double             mu,
+                                           const ContactStatus      previous,
+                                           const double             tolerance)
     {
-      if (!(q.effective_normal_gap < 0.0))
+      const double normal = q.effective_normal_gap;
+      if (std::abs(normal) <= tolerance)
+        {
+          if (previous == ContactStatus::inactive)
+            return previous;
+        }
+      else if (normal > 0.0)
         return ContactStatus::inactive;
-      if (std::abs(q.effective_tangential_gap) <
-          mu * std::abs(q.effective_normal_gap))
-        return ContactStatus::stick;
-      return ContactStatus::slip;
+      const double slip_function =
+        std::abs(q.effective_tangential_gap) - mu * std::abs(normal);
+      if (std::abs(slip_function) <= tolerance &&
+          previous != ContactStatus::inactive)
+        return previous;
+      return slip_function < 0.0 ? ContactStatus::stick : ContactStatus::slip;
     }
 
 
@@ -162,9 +172,8 @@ namespace surfin
       for (unsigned int a = 0; a < 3; ++a)
         for (unsigned int c = 0; c < 2; ++c)
           x[a][c] = AD(9, 2 * a + c, X[a][c] + du[a][c]);
-      const std::array<AD, 3> s = {{AD(9, 6, sigma[0][0]),
-                                    AD(9, 7, sigma[1][1]),
-                                    AD(9, 8, sigma[0][1])}};
+      const std::array<AD, 3> s = {
+        {AD(9, 6, sigma[0][0]), AD(9, 7, sigma[1][1]), AD(9, 8, sigma[0][1])}};
 
       AD                g_N, g_T, t_N, t_T;
       std::array<AD, 6> dg_N, dg_T;
@@ -181,7 +190,7 @@ namespace surfin
 
       for (unsigned int i = 0; i < 6; ++i)
         {
-          const AD r = 0.5 * L * (lambda_N * dg_N[i] + lambda_T * dg_T[i]);
+          const AD r  = 0.5 * L * (lambda_N * dg_N[i] + lambda_T * dg_T[i]);
           residual[i] = r.val();
           for (unsigned int j = 0; j < 6; ++j)
             d_residual_d_u(i, j) = r.dx(j);

@@ -7,6 +7,8 @@
 #include <surfin/base/input_error.h>
 #include <surfin/remeshing/alpha_shape_mesher.h>
 
+#include <set>
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -210,6 +212,60 @@ namespace surfin
                               d_avg,
                               alpha_scale ? alpha_scale(cell) : 1.0))
           mesh.cells.push_back(cell);
+      canonicalize(mesh, X);
+      extract_boundary(mesh);
+      return mesh;
+    }
+
+
+    Mesh
+    generate_body_meshes(
+      const std::vector<Point2>                      &X,
+      const std::vector<unsigned int>                &body,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges,
+      const AlphaShapeParameters                     &parameters,
+      const std::vector<double>                      &d_avg,
+      const MeshRegion                                region,
+      const std::function<double(const std::array<unsigned int, 3> &)>
+        &alpha_scale)
+    {
+      AssertDimension(body.size(), X.size());
+      const std::set<unsigned int> bodies(body.begin(), body.end());
+      if (bodies.size() <= 1)
+        return generate_alpha_shape_mesh(
+          X, constrained_edges, parameters, d_avg, region, alpha_scale);
+
+      Mesh mesh;
+      for (const unsigned int b : bodies)
+        {
+          std::vector<unsigned int> global, local(X.size(), 0);
+          std::vector<Point2>       X_b;
+          std::vector<double>       d_avg_b;
+          for (unsigned int i = 0; i < X.size(); ++i)
+            if (body[i] == b)
+              {
+                local[i] = global.size();
+                global.push_back(i);
+                X_b.push_back(X[i]);
+                if (!d_avg.empty())
+                  d_avg_b.push_back(d_avg[i]);
+              }
+          std::vector<std::array<unsigned int, 2>> edges_b;
+          for (const auto &[u, v] : constrained_edges)
+            if (body[u] == b && body[v] == b)
+              edges_b.push_back({{local[u], local[v]}});
+          std::function<double(const std::array<unsigned int, 3> &)> scale_b;
+          if (alpha_scale)
+            scale_b = [&](const std::array<unsigned int, 3> &cell) {
+              return alpha_scale(
+                {{global[cell[0]], global[cell[1]], global[cell[2]]}});
+            };
+          const Mesh part = generate_alpha_shape_mesh(
+            X_b, edges_b, parameters, d_avg_b, region, scale_b);
+          for (const auto &cell : part.cells)
+            mesh.cells.push_back(
+              {{global[cell[0]], global[cell[1]], global[cell[2]]}});
+        }
       canonicalize(mesh, X);
       extract_boundary(mesh);
       return mesh;

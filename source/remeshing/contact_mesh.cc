@@ -63,9 +63,9 @@ namespace surfin
       initial_shrinkage = prm.get_double("initial shrinkage");
       max_doublings     = prm.get_integer("maximum doublings");
       self_contact      = prm.get_bool("self contact");
-      size_measure      = prm.get("size measure") == "circumradius" ?
-                            ContactSizeMeasure::circumradius :
-                            ContactSizeMeasure::base_distance;
+      size_measure      = prm.get("size measure") == "circumradius"
+                            ? ContactSizeMeasure::circumradius
+                            : ContactSizeMeasure::base_distance;
       require_parameter(alpha > 0.0, "alpha", "must be positive");
       require_parameter(initial_shrinkage > 0.0 && initial_shrinkage < 0.5,
                         "initial shrinkage",
@@ -93,6 +93,42 @@ namespace surfin
     } // namespace
 
 
+    unsigned int
+    first_point_inside_other_body(const std::vector<Point2>       &X,
+                                  const Mesh                      &mesh,
+                                  const std::vector<unsigned int> &body)
+    {
+      unsigned int first = dealii::numbers::invalid_unsigned_int;
+      for (const auto &cell : mesh.cells)
+        {
+          const Point2 &a = X[cell[0]], &b = X[cell[1]], &c = X[cell[2]];
+          const double  area2 =
+            (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+          // Strictly inside: every edge sees the point on its left by more
+          // than round-off.
+          const double tolerance = 1e-10 * std::abs(area2);
+          const auto   left_of =
+            [&](const Point2 &u, const Point2 &v, const Point2 &x) {
+              return (v[0] - u[0]) * (x[1] - u[1]) -
+                       (x[0] - u[0]) * (v[1] - u[1]) >
+                     tolerance;
+            };
+          const double x_min = std::min({a[0], b[0], c[0]}),
+                       x_max = std::max({a[0], b[0], c[0]}),
+                       y_min = std::min({a[1], b[1], c[1]}),
+                       y_max = std::max({a[1], b[1], c[1]});
+          for (unsigned int p = 0; p < std::min<std::size_t>(first, X.size());
+               ++p)
+            if (body[p] != body[cell[0]] && X[p][0] > x_min &&
+                X[p][0] < x_max && X[p][1] > y_min && X[p][1] < y_max &&
+                left_of(a, b, X[p]) && left_of(b, c, X[p]) &&
+                left_of(c, a, X[p]))
+              first = p;
+        }
+      return first;
+    }
+
+
     ContactMesh
     generate_contact_mesh(const std::vector<Point2>       &X,
                           const Mesh                      &bulk,
@@ -109,24 +145,24 @@ namespace surfin
 
       // Boundary edges with outward normal and the height of their cell;
       // boundary points with their local index.
-      std::vector<BoundaryEdge>              edges;
-      std::map<std::uint64_t, unsigned int>  edge_index;
-      std::vector<unsigned int>              points;
-      std::map<unsigned int, unsigned int>   local;
+      std::vector<BoundaryEdge>             edges;
+      std::map<std::uint64_t, unsigned int> edge_index;
+      std::vector<unsigned int>             points;
+      std::map<unsigned int, unsigned int>  local;
       for (const auto &[a, b] : bulk.boundary_edges)
         {
           BoundaryEdge edge;
-          edge.a                 = a;
-          edge.b                 = b;
-          edge.cell              = owner.at({a, b});
-          const Vector2 t        = X[b] - X[a];
-          const double  length   = t.norm();
-          edge.normal            = Vector2({t[1] / length, -t[0] / length});
-          const auto   &cell     = bulk.cells[edge.cell];
+          edge.a               = a;
+          edge.b               = b;
+          edge.cell            = owner.at({a, b});
+          const Vector2 t      = X[b] - X[a];
+          const double  length = t.norm();
+          edge.normal          = Vector2({t[1] / length, -t[0] / length});
+          const auto   &cell   = bulk.cells[edge.cell];
           const Point2 &p0 = X[cell[0]], &p1 = X[cell[1]], &p2 = X[cell[2]];
           const double  area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
                                (p2[0] - p0[0]) * (p1[1] - p0[1]);
-          edge.height = area2 / length;
+          edge.height                = area2 / length;
           edge_index[edge_key(a, b)] = edges.size();
           edges.push_back(edge);
           for (const unsigned int p : {a, b})
@@ -156,7 +192,7 @@ namespace surfin
       ContactMesh                              result;
       std::vector<Point2>                      Y(n);
       std::vector<std::array<unsigned int, 3>> triangles;
-      double                                   s       = parameters.initial_shrinkage;
+      double                                   s = parameters.initial_shrinkage;
       bool                                     success = false;
       for (unsigned int k = 0; k <= parameters.max_doublings && !success;
            ++k, s *= 2.0)
@@ -182,12 +218,12 @@ namespace surfin
           for (const auto &t : triangles)
             for (unsigned int i = 0; i < 3; ++i)
               cdt_edges.insert(edge_key(t[i], t[(i + 1) % 3]));
-          success = std::all_of(constraints.begin(),
-                                constraints.end(),
-                                [&](const std::array<unsigned int, 2> &e) {
-                                  return cdt_edges.count(
-                                           edge_key(e[0], e[1])) == 1;
-                                });
+          success =
+            std::all_of(constraints.begin(),
+                        constraints.end(),
+                        [&](const std::array<unsigned int, 2> &e) {
+                          return cdt_edges.count(edge_key(e[0], e[1])) == 1;
+                        });
           if (success)
             result.shrinkage = s;
         }
@@ -201,7 +237,7 @@ namespace surfin
       std::vector<std::pair<unsigned int, unsigned int>> candidates;
       for (unsigned int t = 0; t < triangles.size(); ++t)
         {
-          const auto  &tri = triangles[t];
+          const auto  &tri        = triangles[t];
           unsigned int n_boundary = 0, base = 0, opposite = 0;
           for (unsigned int i = 0; i < 3; ++i)
             {
@@ -254,21 +290,21 @@ namespace surfin
       for (const auto &[base, c] : candidates)
         {
           const BoundaryEdge &edge = edges[base];
-          const Point2 &y_a = Y[local[edge.a]], &y_b = Y[local[edge.b]];
-          double        size;
+          const Point2       &y_a = Y[local[edge.a]], &y_b = Y[local[edge.b]];
+          double              size;
           if (parameters.size_measure == ContactSizeMeasure::circumradius)
             size = circumradius(y_a, y_b, Y[c]);
           else
             {
               // Distance of c from the base segment.
               const Vector2 l = y_b - y_a;
-              const double  t =
-                std::clamp((Y[c] - y_a) * l / (l * l), 0.0, 1.0);
-              size = (Y[c] - (y_a + t * l)).norm();
+              const double t = std::clamp((Y[c] - y_a) * l / (l * l), 0.0, 1.0);
+              size           = (Y[c] - (y_a + t * l)).norm();
             }
           if (size > parameters.alpha * result.characteristic_length)
             continue;
-          result.cells.push_back({{edge.a, edge.b, points[c]}, edge.cell});
+          result.cells.push_back(
+            ContactCell{{{edge.a, edge.b, points[c]}}, edge.cell});
         }
       std::sort(result.cells.begin(),
                 result.cells.end(),

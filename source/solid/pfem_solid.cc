@@ -8,6 +8,7 @@
 
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
+#include <surfin/remeshing/contact_mesh.h>
 #include <surfin/solid/inexact_newton.h>
 #include <surfin/solid/pfem_solid.h>
 #include <surfin/solid/point_sparsity.h>
@@ -122,6 +123,15 @@ namespace surfin
       settings.inertia    = parameters.inertia;
       settings.body_force = parameters.body_force;
       kernel              = std::make_unique<ElementKernel>(settings);
+      if (parameters.contact.enable)
+        {
+          // Young's modulus of the (one) material, E_min of (4.41).
+          const double K = parameters.material.moduli.bulk_modulus;
+          const double G = parameters.material.moduli.shear_modulus;
+          contact =
+            std::make_unique<ContactFamily>(parameters.contact,
+                                            9.0 * K * G / (3.0 * K + G));
+        }
 
       using namespace dealii;
       switch (parameters.element)
@@ -141,6 +151,14 @@ namespace surfin
         }
       quadrature = three_point_triangle_rule();
 
+      // The initial mesh of the scene (a fresh run makes it again), for the
+      // errors it can show before any work.
+      if (!parameters.resume)
+        {
+          remeshing::PointCloud cloud;
+          scene->create_points(cloud);
+          initial_mesh(cloud);
+        }
       if (parameters.resume)
         require_parameter(std::filesystem::exists(parameters.output_directory +
                                                   "/restart.bin"),
@@ -160,13 +178,9 @@ namespace surfin
     }
 
 
-    void
-    PFEMSolid::create_initial_state()
+    remeshing::Mesh
+    PFEMSolid::initial_mesh(remeshing::PointCloud &cloud) const
     {
-      state = std::make_unique<State>();
-      scene->create_points(state->cloud);
-      auto &cloud = state->cloud;
-
       // The Delaunay mesh of the seed points gives d_avg of (2.54) for the
       // first alpha shape.
       remeshing::AlphaShapeParameters keep_all;
@@ -174,13 +188,39 @@ namespace surfin
       keep_all.length_mode = remeshing::CharacteristicLength::constant;
       keep_all.l_char      = 1.0;
       const remeshing::Mesh delaunay =
-        remeshing::generate_alpha_shape_mesh(cloud.X, {}, keep_all, {});
+        remeshing::generate_body_meshes(cloud.X, cloud.group, {}, keep_all, {});
       cloud.d_avg = remeshing::average_neighbour_distance(cloud.X, delaunay);
-      state->mesh = remeshing::generate_alpha_shape_mesh(
-        cloud.X, delaunay.boundary_edges, parameters.alpha_shape, cloud.d_avg);
-      if (state->mesh.cells.empty())
+      remeshing::Mesh mesh =
+        remeshing::generate_body_meshes(cloud.X,
+                                        cloud.group,
+                                        delaunay.boundary_edges,
+                                        parameters.alpha_shape,
+                                        cloud.d_avg);
+      if (mesh.cells.empty())
         throw InputError("remeshing/alpha",
                          "rejects every triangle of the initial point cloud");
+      const unsigned int overlapping =
+        remeshing::first_point_inside_other_body(cloud.X, mesh, cloud.group);
+      if (overlapping != dealii::numbers::invalid_unsigned_int)
+        {
+          std::ostringstream problem;
+          problem << "has bodies that overlap at the start: the point ("
+                  << cloud.X[overlapping][0] << ", " << cloud.X[overlapping][1]
+                  << ") of body " << cloud.group[overlapping]
+                  << " lies inside another body";
+          throw InputError("scene", problem.str());
+        }
+      return mesh;
+    }
+
+
+    void
+    PFEMSolid::create_initial_state()
+    {
+      state = std::make_unique<State>();
+      scene->create_points(state->cloud);
+      state->mesh       = initial_mesh(state->cloud);
+      const auto &cloud = state->cloud;
 
       state->history.assign(state->mesh.cells.size() * quadrature.size(),
                             QuadratureHistory());
@@ -351,7 +391,23 @@ namespace surfin
           fe->system_to_component_index(k % dofs_per_cell).first < 2;
 
       make_constraints(state->time);
-      if (vertex_dofs_only())
+      if (contact)
+        {
+          // The reused LU factors belong to another sparsity pattern when
+          // the contact couplings changed.
+          if (contact->rebuild(cloud.X, state->mesh, cloud.group))
+            tangent_lu_valid = false;
+          auto coupled = cells;
+          for (const auto &triangle : contact->coupling_triangles())
+            coupled.push_back(triangle);
+          make_point_sparsity_pattern(coupled,
+                                      point_dofs,
+                                      n_components,
+                                      n_dofs,
+                                      constraints,
+                                      sparsity_pattern);
+        }
+      else if (vertex_dofs_only())
         make_point_sparsity_pattern(cells,
                                     point_dofs,
                                     n_components,
@@ -562,6 +618,9 @@ namespace surfin
                                                  system_rhs);
       });
 
+      if (contact)
+        assemble_contact(with_matrix);
+
       // Dead-load nodal forces, defined on the reference configuration.
       const auto &cloud = state->cloud;
       for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -592,6 +651,48 @@ namespace surfin
       if (!std::isfinite(norms[0]) || !std::isfinite(norms[1]))
         throw StepFailure("the residual is not finite");
       return norms;
+    }
+
+
+    void
+    PFEMSolid::assemble_contact(const bool with_matrix)
+    {
+      using namespace dealii;
+      const unsigned int n_components = fe->n_components();
+      const bool         mixed        = parameters.element == ElementType::p1p1;
+      const ContactFamily::PointValues values =
+        [&](const unsigned int p, Tensor<1, 2> &du, double &phi) {
+          for (unsigned int c = 0; c < 2; ++c)
+            du[c] = state->solution[point_dofs[p][c]];
+          phi = mixed ? state->solution[point_dofs[p][2]] : 1.0;
+        };
+      std::array<unsigned int, 4>   points;
+      Vector<double>                residual;
+      FullMatrix<double>            matrix;
+      std::vector<global_dof_index> dofs(4 * n_components);
+      for (unsigned int k = 0; k < contact->n_elements(); ++k)
+        {
+          const unsigned int base = contact->contact_mesh().cells[k].base_cell;
+          contact->assemble(k,
+                            *kernel,
+                            state->history[base * quadrature.size()],
+                            values,
+                            n_components,
+                            points,
+                            residual,
+                            with_matrix ? &matrix : nullptr);
+          for (unsigned int i = 0; i < 4; ++i)
+            for (unsigned int c = 0; c < n_components; ++c)
+              dofs[i * n_components + c] = point_dofs[points[i]][c];
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            internal_forces[dofs[i]] += residual[i];
+          residual *= -1.0;
+          if (with_matrix)
+            constraints.distribute_local_to_global(
+              matrix, residual, dofs, system_matrix, system_rhs, true);
+          else
+            constraints.distribute_local_to_global(residual, dofs, system_rhs);
+        }
     }
 
 
@@ -648,6 +749,8 @@ namespace surfin
       // since the last restart file (see run()), so a resumed run repeats
       // the uninterrupted one.
       // Start from the motion of the last step continued over dt.
+      if (contact)
+        contact->start_step();
       if (parameters.velocity_predictor)
         for (unsigned int i = 0; i < delta.size(); ++i)
           if (dof_is_displacement[i])
@@ -674,6 +777,9 @@ namespace surfin
           // Where the last correction inverts an element (typical right
           // after a remesh changed the connectivity), step back half of it,
           // up to 6 times.
+          if (contact &&
+              iteration == parameters.contact.freeze_active_set_after)
+            contact->freeze_active_set();
           std::array<double, 2> norms;
           double                dirichlet_gap = 0;
           for (unsigned int cut = 0;; ++cut)
@@ -690,6 +796,9 @@ namespace surfin
                 delta *= 0.5;
                 state->solution -= delta;
               }
+          // A changed active set is a new problem: not converged yet.
+          const bool active_set_changed =
+            contact && contact->active_set_changed();
           if (iteration == 0)
             reference = norms;
           if (iteration == 1)
@@ -718,7 +827,7 @@ namespace surfin
                 print("phi", 1);
               std::cout << line.str() << std::endl;
             }
-          if (iteration > 0 && dirichlet_gap <= 1e-12)
+          if (iteration > 0 && dirichlet_gap <= 1e-12 && !active_set_changed)
             {
               bool converged = true, stagnated = true, small = true;
               for (unsigned int b = 0; b < 2; ++b)
@@ -1071,8 +1180,9 @@ namespace surfin
             remeshing::Mesh mesh;
             try
               {
-                mesh = remeshing::generate_alpha_shape_mesh(
+                mesh = remeshing::generate_body_meshes(
                   cloud.X,
+                  cloud.group,
                   constrained_edges,
                   parameters.alpha_shape,
                   cloud.d_avg,
@@ -1106,6 +1216,10 @@ namespace surfin
                 for (const unsigned int p : s.mesh.cells[c])
                   remeshed_since_factorisation[p] = true;
           }
+        // The contact mesh follows the bodies in every step; new couplings
+        // need a new sparsity pattern.
+        if (same_cells && contact)
+          same_cells = !contact->rebuild(cloud.X, s.mesh, cloud.group);
         if (same_cells)
           move_vertices();
         else

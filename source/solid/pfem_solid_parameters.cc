@@ -173,6 +173,8 @@ namespace surfin
       transfer::TransferParameters::declare_parameters(prm);
       prm.leave_subsection();
 
+      ContactParameters::declare_parameters(prm);
+
       prm.enter_subsection("output");
       {
         prm.declare_entry("directory",
@@ -297,6 +299,12 @@ namespace surfin
                         "with discretisation/method = PFEM");
 
       in_subsection(prm, "transfer", [&]() { transfer.parse_parameters(prm); });
+
+      contact.parse_parameters(prm);
+      require_parameter(!contact.enable || element != ElementType::tri6,
+                        "contact/enable",
+                        "is true, but contact works with the elements TRI3 "
+                        "and P1P1 only so far (discretisation/element)");
 
       in_subsection(prm, "output", [&]() {
         output_directory = prm.get("directory");

@@ -77,6 +77,7 @@ namespace surfin
         summary.n_newton_iterations  = state->n_newton;
         summary.completed            = state->time >= end - eps;
         summary.stop_reason          = stop_reason;
+        summary.contact              = contact_statistics;
         summary.steps_this_run       = steps_done;
         summary.loop_wall_time =
           std::chrono::duration<double>(std::chrono::steady_clock::now() -
@@ -117,8 +118,10 @@ namespace surfin
           try
             {
               const unsigned int iterations = solve_step(target, dt);
-              const double       reaction   = reaction_force();
-              const double       monitor    = monitor_displacement();
+              if (contact)
+                contact_statistics = contact->statistics();
+              const double reaction = reaction_force();
+              const double monitor  = monitor_displacement();
               accept_step(dt);
               const RemeshStatistics remeshed =
                 moves_mesh() ? remesh() : RemeshStatistics();
@@ -173,6 +176,9 @@ namespace surfin
               if (parameters.point_adaptivity.enable)
                 std::cout << "  points +" << remeshed.n_inserted << " -"
                           << remeshed.n_removed;
+              if (contact)
+                std::cout << "  contact " << contact_statistics.n_active << "/"
+                          << contact_statistics.n_elements;
               std::cout << "  F_y = " << std::setprecision(6) << reaction
                         << "  u_y = " << monitor;
               if (parameters.print_timing)
@@ -279,8 +285,13 @@ namespace surfin
           << ", \"solve\": " << time_of("solve")
           << ", \"solve_lu_factorisation\": "
           << time_of("solve: LU factorisation")
-          << ", \"output\": " << time_of("output") << "}\n"
-          << "}\n";
+          << ", \"output\": " << time_of("output") << "}";
+      if (contact)
+        out << ",\n  \"contact\": {\"elements\": " << summary.contact.n_elements
+            << ", \"active\": " << summary.contact.n_active
+            << ", \"min_pressure\": " << summary.contact.min_pressure
+            << ", \"max_pressure\": " << summary.contact.max_pressure << "}";
+      out << "\n}\n";
     }
 
 

@@ -11,14 +11,17 @@ namespace surfin
       prm.declare_entry("type",
                         "rectangle block",
                         dealii::Patterns::Selection(
-                          "rectangle block|Cook's membrane"),
+                          "rectangle block|Cook's membrane|contact blocks"),
                         "rectangle block: the rubber blocks of 4.1.3 "
                         "(subsections 'geometry', 'boundary conditions'); "
                         "Cook's membrane: section 4.5.1 (subsection "
-                        "\"Cook's membrane\").");
+                        "\"Cook's membrane\"); contact blocks: two "
+                        "stacked blocks in contact (subsection \"contact "
+                        "blocks\").");
       prm.leave_subsection();
       RectangleBlock::declare_parameters(prm);
       CooksMembrane::declare_parameters(prm);
+      ContactBlocks::declare_parameters(prm);
     }
 
 
@@ -29,6 +32,8 @@ namespace surfin
       prm.enter_subsection("scene");
       if (prm.get("type") == "Cook's membrane")
         scene = std::make_unique<CooksMembrane>();
+      else if (prm.get("type") == "contact blocks")
+        scene = std::make_unique<ContactBlocks>();
       else
         scene = std::make_unique<RectangleBlock>();
       prm.leave_subsection();

@@ -58,7 +58,8 @@ namespace
             s_plus[row][col] += h;
             s_minus[row][col] -= h;
           }
-        element.assemble(du_plus, s_plus, status, mu, r_plus, unused_u, unused_s);
+        element.assemble(
+          du_plus, s_plus, status, mu, r_plus, unused_u, unused_s);
         element.assemble(
           du_minus, s_minus, status, mu, r_minus, unused_u, unused_s);
         for (unsigned int i = 0; i < 6; ++i)
@@ -75,9 +76,9 @@ namespace
               << (max_error <= 1e-6 * max_entry ? "yes" : "no")
               << ", net force zero to 1e-12: "
               << (std::abs(net[0]) + std::abs(net[1]) <
-                      1e-12 * (std::abs(r[4]) + std::abs(r[5])) ?
-                    "yes" :
-                    "no")
+                      1e-12 * (std::abs(r[4]) + std::abs(r[5]))
+                    ? "yes"
+                    : "no")
               << std::endl;
   }
 } // namespace
@@ -90,15 +91,14 @@ main()
   // body on its left (below), so the outward normal is +y. c lies 0.1 above
   // the base and projects onto it at x = 0.5, xi = 0.75.
   const double                  alpha_stab = 0.01, E = 2.0e6;
-  const std::array<Point<2>, 3> X          = {
+  const std::array<Point<2>, 3> X = {
     {Point<2>(2.0, 0.0), Point<2>(0.0, 0.0), Point<2>(0.5, 0.1)}};
   const ContactDomainElement element(X, alpha_stab, E);
   std::cout << "L = " << element.base_length()
             << ", H = " << element.initial_normal_gap()
             << ", xi = " << element.projection()
             << ", tau / (alpha_stab L / E) = "
-            << element.interior_penalty() / (alpha_stab * 2.0 / E)
-            << std::endl;
+            << element.interior_penalty() / (alpha_stab * 2.0 / E) << std::endl;
 
   // c moved to (0.6, -0.01): 0.01 behind the base, 0.1 along -x from its
   // projection, so g_N = -0.01 and g_T = t . g = -0.1 (t = -x).
@@ -107,13 +107,14 @@ main()
   SymmetricTensor<2, 2> sigma;
   sigma[0][0] = -3.0e4, sigma[1][1] = -1.0e5, sigma[0][1] = 2.0e3;
   const ContactQuantities q = element.evaluate(du, sigma);
-  std::cout << "g_N = " << q.normal_gap << " (hand: -0.01), g_T = "
-            << q.tangential_gap << " (hand: -0.1)" << std::endl;
+  std::cout << "g_N = " << q.normal_gap
+            << " (hand: -0.01), g_T = " << q.tangential_gap << " (hand: -0.1)"
+            << std::endl;
   std::cout << "t_N = " << q.normal_traction
-            << " (sigma_yy), t_T = " << q.tangential_traction
-            << " (-sigma_xy)" << std::endl;
-  std::cout << "lambda_N 2 tau = " << 2 * element.interior_penalty() *
-                                        q.normal_multiplier
+            << " (sigma_yy), t_T = " << q.tangential_traction << " (-sigma_xy)"
+            << std::endl;
+  std::cout << "lambda_N 2 tau = "
+            << 2 * element.interior_penalty() * q.normal_multiplier
             << " = g_N^eff = " << q.effective_normal_gap << std::endl;
   for (const double mu : {0.0, 0.01, 10.0})
     std::cout << "status at mu = " << mu << ": "
@@ -134,7 +135,7 @@ main()
   // residual -(L/2) p n), split 1 - xi : xi onto a and b.
   {
     std::array<Tensor<1, 2>, 3> closed;
-    closed[2][1]  = -0.1;
+    closed[2][1]            = -0.1;
     const double          p = 1.0e5;
     SymmetricTensor<2, 2> pressure;
     pressure[0][0] = pressure[1][1] = -p;
@@ -154,8 +155,8 @@ main()
   FullMatrix<double>    K, K_sigma;
   element.assemble(du, sigma, ContactStatus::inactive, 0.3, r, K, K_sigma);
   std::cout << "inactive: residual and tangent zero: "
-            << (r == std::array<double, 6>{} && K.frobenius_norm() == 0.0 ?
-                  "yes" :
-                  "no")
+            << (r == std::array<double, 6>{} && K.frobenius_norm() == 0.0
+                  ? "yes"
+                  : "no")
             << std::endl;
 }

@@ -39,9 +39,9 @@ namespace
       for (unsigned int i = 0; i <= n; ++i)
         block.emplace_back(x0 + w * i / n, y0 + w * j / n);
     AlphaShapeParameters all;
-    all.alpha             = 1e30;
-    const Mesh   own      = generate_alpha_shape_mesh(block, {}, all, {});
-    const auto   offset   = X.size();
+    all.alpha         = 1e30;
+    const Mesh own    = generate_alpha_shape_mesh(block, {}, all, {});
+    const auto offset = X.size();
     for (const auto &p : block)
       {
         X.push_back(p);
@@ -57,10 +57,10 @@ namespace
 
 
   void
-  report(const std::string                &title,
-         const double                      shift_y,
-         const double                      shift_x,
-         const ContactMeshParameters      &parameters)
+  report(const std::string           &title,
+         const double                 shift_y,
+         const double                 shift_x,
+         const ContactMeshParameters &parameters)
   {
     std::vector<Point2>       X;
     std::vector<unsigned int> body;
@@ -70,7 +70,8 @@ namespace
     canonicalize(mesh, X);
     extract_boundary(mesh);
 
-    const ContactMesh contact = generate_contact_mesh(X, mesh, body, parameters);
+    const ContactMesh contact =
+      generate_contact_mesh(X, mesh, body, parameters);
     // Interface edges (both ends on y = 1 - shift_y of their block's line)
     // that are a base side, per body, and the other contact cells.
     const auto on_interface = [&](const unsigned int p) {
@@ -119,13 +120,13 @@ main()
 {
   std::cout << std::setprecision(6);
   ContactMeshParameters parameters;
-  for (const auto measure : {ContactSizeMeasure::base_distance,
-                             ContactSizeMeasure::circumradius})
+  for (const auto measure :
+       {ContactSizeMeasure::base_distance, ContactSizeMeasure::circumradius})
     {
       parameters.size_measure = measure;
-      std::cout << (measure == ContactSizeMeasure::circumradius ?
-                      "size measure circumradius (thesis)" :
-                      "size measure base distance (default)")
+      std::cout << (measure == ContactSizeMeasure::circumradius
+                      ? "size measure circumradius (thesis)"
+                      : "size measure base distance (default)")
                 << std::endl;
       report("touching", 0.0, 0.0, parameters);
       report("penetrating by 1 % of an element", 0.001, 0.0, parameters);

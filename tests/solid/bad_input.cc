@@ -90,6 +90,29 @@ main()
             "resume.prm",
             "subsection output\n  set directory = empty\nend\n"
             "subsection restart\n  set resume = true\nend\n");
+  const std::string contact_blocks =
+    base + "subsection scene\n  set type = contact blocks\nend\n"
+           "subsection contact blocks\n  set lower columns = 2\n"
+           "  set lower rows = 2\n  set upper columns = 3\n"
+           "  set upper rows = 3\nend\n";
+  case_with("bodies that overlap at the start",
+            "overlap.prm",
+            contact_blocks + "subsection contact blocks\n"
+                             "  set initial gap = -0.2\nend\n"
+                             "subsection contact\n  set enable = true\nend\n");
+  case_with("alpha_stab = 0",
+            "alpha_stab_zero.prm",
+            contact_blocks + "subsection contact\n  set enable = true\n"
+                             "  set alpha stab = 0\nend\n");
+  case_with("negative alpha_stab",
+            "alpha_stab_negative.prm",
+            contact_blocks + "subsection contact\n  set enable = true\n"
+                             "  set alpha stab = -0.01\nend\n");
+  case_with("contact with TRI6",
+            "contact_tri6.prm",
+            contact_blocks + "subsection contact\n  set enable = true\nend\n"
+                             "subsection discretisation\n"
+                             "  set element = TRI6\nend\n");
   std::cout << "--- missing file" << std::endl;
   const int missing =
     test_tools::run_application({"no_such_file.prm"}, nullptr, false);

@@ -40,16 +40,16 @@ namespace
   void
   check_derivatives(const ElementType type, const bool plastic)
   {
-    const ElementKernel kernel = make_kernel(type, plastic);
-    const std::array<Point<2>, 3> X = {
-      {Point<2>(0.1, 0.0), Point<2>(1.2, 0.2), Point<2>(0.3, 0.9)}};
+    const ElementKernel           kernel = make_kernel(type, plastic);
+    const std::array<Point<2>, 3> X      = {
+           {Point<2>(0.1, 0.0), Point<2>(1.2, 0.2), Point<2>(0.3, 0.9)}};
     QuadratureHistory history;
     Tensor<2, 3>      F_n;
     F_n[0][0] = 1.05, F_n[0][1] = 0.2, F_n[1][0] = -0.03, F_n[1][1] = 0.93,
-    F_n[2][2]            = 1.0;
-    history.F_history    = type == ElementType::p1p1 ?
-                             std::cbrt(0.98 / determinant(F_n)) * F_n :
-                             F_n;
+    F_n[2][2]         = 1.0;
+    history.F_history = type == ElementType::p1p1
+                          ? std::cbrt(0.98 / determinant(F_n)) * F_n
+                          : F_n;
     if (plastic)
       {
         history.plastic.F_p[0][0] = 1.02, history.plastic.F_p[0][1] = 0.03,
@@ -69,7 +69,7 @@ namespace
     std::array<std::array<SymmetricTensor<2, 2>, 3>, 3> d_sigma;
     kernel.centre_stress(X, history, du, phi, sigma, &d_sigma);
 
-    const double h = 1e-7;
+    const double h         = 1e-7;
     double       max_error = 0, max_entry = 0;
     for (unsigned int a = 0; a < 3; ++a)
       for (unsigned int c = 0; c < 3; ++c)
@@ -123,15 +123,16 @@ namespace
 
     Tensor<2, 3> F;
     F[0][0] = 1.0, F[1][1] = s, F[2][2] = 1.0;
-    const Tensor<2, 3> P = settings.material.piola_stress(F, {});
+    const Tensor<2, 3> P         = settings.material.piola_stress(F, {});
     const Tensor<2, 3> reference = P * transpose(F) / s;
-    std::cout << element_type_name(type) << " uniaxial: sigma_yy / E = "
-              << sigma[1][1] / 2.0e6 << ", closed form "
-              << reference[1][1] / 2.0e6 << ", equal to 1e-12: "
+    std::cout << element_type_name(type)
+              << " uniaxial: sigma_yy / E = " << sigma[1][1] / 2.0e6
+              << ", closed form " << reference[1][1] / 2.0e6
+              << ", equal to 1e-12: "
               << (std::abs(sigma[1][1] - reference[1][1]) < 1e-12 * 1e6 &&
-                      std::abs(sigma[0][0] - reference[0][0]) < 1e-12 * 1e6 ?
-                    "yes" :
-                    "no")
+                      std::abs(sigma[0][0] - reference[0][0]) < 1e-12 * 1e6
+                    ? "yes"
+                    : "no")
               << std::endl;
   }
 } // namespace

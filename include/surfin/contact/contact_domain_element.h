@@ -112,9 +112,17 @@ namespace surfin
       /**
        * The status the effective gaps (4.46) indicate: inactive where
        * g_N^eff >= 0, stick where |g_T^eff| < mu |g_N^eff|, else slip.
+       * Where an indicator is within @p tolerance (a length) of its switch,
+       * the @p previous status stays: there both give the same forces up to
+       * round-off, and an element at the edge of the contact zone (or at a
+       * corner that touches the other body's side) would otherwise switch
+       * from one Newton iteration to the next.
        */
       static ContactStatus
-      indicated_status(const ContactQuantities &quantities, const double mu);
+      indicated_status(const ContactQuantities &quantities,
+                       const double             mu,
+                       const ContactStatus previous  = ContactStatus::inactive,
+                       const double        tolerance = 0.0);
 
       /**
        * Residual contribution @p residual (6: x and y of a, b, c) for the

@@ -94,6 +94,28 @@ namespace surfin
         &alpha_scale = {});
 
     /**
+     * generate_alpha_shape_mesh() for each body on its own (section 4.3,
+     * step 4: the CDT and the alpha shape "are performed separately for
+     * both contacting bodies"), so that no cell joins two bodies and bodies
+     * in contact, whose boundaries may overlap by the penetration the
+     * contact method allows, do not disturb each other's CDT. Body b has the
+     * points i with body[i] == b and the constrained edges between two of
+     * them; the result is the union of the bodies' meshes (canonical, with
+     * its boundary). With a single body it is generate_alpha_shape_mesh()
+     * of all points.
+     */
+    Mesh
+    generate_body_meshes(
+      const std::vector<Point2>                      &X,
+      const std::vector<unsigned int>                &body,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges,
+      const AlphaShapeParameters                     &parameters,
+      const std::vector<double>                      &d_avg,
+      const MeshRegion region = MeshRegion::convex_hull,
+      const std::function<double(const std::array<unsigned int, 3> &)>
+        &alpha_scale = {});
+
+    /**
      * The candidate triangles of generate_alpha_shape_mesh() before the
      * alpha test: the constrained Delaunay triangulation of @p X with the
      * segments @p constrained_edges, restricted to @p region as described

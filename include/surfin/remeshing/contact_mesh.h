@@ -74,6 +74,17 @@ namespace surfin
     };
 
     /**
+     * The first point of @p X (by index) that lies strictly inside a cell of
+     * @p mesh of another body than its own (@p body per point), or
+     * numbers::invalid_unsigned_int if the bodies do not overlap. Points on
+     * a cell's edges or corners (touching bodies) do not count.
+     */
+    unsigned int
+    first_point_inside_other_body(const std::vector<Point2>       &X,
+                                  const Mesh                      &mesh,
+                                  const std::vector<unsigned int> &body);
+
+    /**
      * The contact domain mesh between the bodies of @p bulk (section 4.3.4,
      * figure 4.21), whose points @p X belong to the bodies @p body:
      * 1. the boundary points move inwards along their vertex normals by

@@ -14,6 +14,7 @@
 
 #include <surfin/remeshing/alpha_shape_mesher.h>
 #include <surfin/remeshing/point_adaptivity.h>
+#include <surfin/solid/contact_family.h>
 #include <surfin/solid/element_kernel.h>
 #include <surfin/solid/scene.h>
 #include <surfin/solid/sparse_lu.h>
@@ -60,6 +61,8 @@ namespace surfin
       remeshing::AlphaShapeParameters      alpha_shape;
       remeshing::PointAdaptivityParameters point_adaptivity;
       transfer::TransferParameters         transfer;
+      // Contact between the bodies.
+      ContactParameters contact;
       // Output and restart.
       std::string  output_directory = "output";
       unsigned int vtu_every        = 1;
@@ -86,6 +89,8 @@ namespace surfin
       /// "end time reached", "stop after steps", "time step below the
       /// minimum", or the signal that stopped the run ("SIGTERM").
       std::string stop_reason;
+      /// The contact of the last step (contact runs only).
+      ContactStatistics contact;
       /// Steps and wall time of the time loop of this invocation.
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
@@ -152,6 +157,11 @@ namespace surfin
       dealii::ParameterHandler      &prm;
       std::unique_ptr<Scene>         scene;
       std::unique_ptr<ElementKernel> kernel;
+      /// The contact domain elements of the step (if contact is enabled).
+      std::unique_ptr<ContactFamily> contact;
+      /// Its state at the end of the last converged step (not in the restart
+      /// file: a resumed run reports it from its first step on).
+      ContactStatistics contact_statistics;
 
       // The finite element space on the mesh of the current step (state
       // holds the cells and points).
@@ -237,6 +247,11 @@ namespace surfin
       for_each_cell(const std::function<void(const CellGeometry &,
                                              const LocalValues &)> &action);
 
+      /// The first mesh of the seed points @p cloud (CDT + alpha shape per
+      /// body), with d_avg of the points; an InputError where the alpha shape
+      /// rejects every triangle or bodies overlap.
+      remeshing::Mesh
+      initial_mesh(remeshing::PointCloud &cloud) const;
       /// Seed points, first alpha-shape mesh, zero history.
       void
       create_initial_state();
@@ -267,6 +282,10 @@ namespace surfin
       /// (not of the norms) are weighted by phi_weight().
       std::array<double, 2>
       assemble(const double time, const double dt, const bool with_matrix);
+      /// Add the contact domain elements to the system (and the internal
+      /// forces) of assemble().
+      void
+      assemble_contact(const bool with_matrix);
       /**
        * Weight of the phi equations in the linear system: GMRES measures
        * the residual in the Euclidean norm of both blocks together, and the

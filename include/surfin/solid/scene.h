@@ -168,6 +168,53 @@ namespace surfin
     };
 
 
+    /**
+     * Two blocks stacked on each other, for contact between bodies: the
+     * lower block [0, width] x [0, lower height] (body 0) and the upper block
+     * [0, width] x [lower height + initial gap, lower height + initial gap +
+     * upper height] (body 1), each
+     * seeded with its own grid of columns x rows cells (the grids need not
+     * match at the interface). The bottom edge is fixed in y, the top edge
+     * moves in y by the top displacement (linear ramp), and the left
+     * corners of both edges are fixed in x; everything else is free, so
+     * that a homogeneous material gives a homogeneous state (the contact
+     * patch test). Reported: the vertical reaction of the top edge and the
+     * vertical displacement of its left corner.
+     */
+    class ContactBlocks : public Scene
+    {
+    public:
+      /// Declares subsection "contact blocks".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return top;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+    private:
+      double                      width            = 1.0;
+      std::array<double, 2>       heights          = {{1.0, 1.0}};
+      std::array<unsigned int, 2> columns          = {{10, 11}};
+      std::array<unsigned int, 2> rows             = {{10, 11}};
+      double                      initial_gap      = 0.0;
+      double                      top_displacement = -0.1;
+    };
+
+
     /// Declares "scene/type" and the parameters of every scene.
     void
     declare_scene_parameters(dealii::ParameterHandler &prm);

@@ -1,0 +1,156 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <surfin/contact/contact_domain_element.h>
+#include <surfin/remeshing/contact_mesh.h>
+#include <surfin/solid/element_kernel.h>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+namespace surfin
+{
+  namespace solid
+  {
+    /// The .prm subsection "contact".
+    struct ContactParameters
+    {
+      bool   enable               = false;
+      double alpha_stab           = 0.01;
+      double friction_coefficient = 0.0;
+      /// Newton iterations after which the active set is kept as it is,
+      /// so that an element at the edge of the contact zone cannot switch
+      /// forever.
+      unsigned int                     freeze_active_set_after = 10;
+      remeshing::ContactMeshParameters mesh;
+
+      /// Declares subsection "contact" with subsection "contact mesh".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm);
+    };
+
+    /// The contact state of a converged step.
+    struct ContactStatistics
+    {
+      unsigned int n_elements = 0;
+      unsigned int n_active   = 0;
+      /// Smallest and largest contact pressure -lambda_N of the active
+      /// elements (0 without any).
+      double min_pressure = 0.0;
+      double max_pressure = 0.0;
+    };
+
+    /**
+     * The contact domain elements of one step (section 4.2): the element
+     * family that joins the bulk cells in the assembly. Built from the bulk
+     * mesh on B_n of the step (the contact mesh of section 4.3.4), each
+     * element couples the points of its triangle a, b, c and the third
+     * corner e of the base side's bulk cell, whose stress enters the
+     * multipliers (4.39), (4.40). The active set of section 4.2.5 follows the
+     * effective gaps (4.46) at every assembly.
+     */
+    class ContactFamily
+    {
+    public:
+      /// @p E_min is the smallest Young's modulus of the bodies (4.41).
+      ContactFamily(const ContactParameters &parameters, const double E_min);
+
+      /**
+       * The contact mesh and its elements on the placements @p X of the
+       * bulk mesh @p bulk with the bodies @p body; returns whether the
+       * couplings (the points of each element) changed. Throws StepFailure
+       * when the contact mesh generation fails.
+       */
+      bool
+      rebuild(const std::vector<remeshing::Point2> &X,
+              const remeshing::Mesh                &bulk,
+              const std::vector<unsigned int>      &body);
+
+      /// Triangles whose point couplings cover those of every element
+      /// (a, b, c and a, c, e; a, b, e is the bulk cell), for the sparsity
+      /// pattern.
+      std::vector<std::array<unsigned int, 3>>
+      coupling_triangles() const;
+
+      /// The unknowns of a point: incremental displacement and phi.
+      using PointValues =
+        std::function<void(unsigned int, dealii::Tensor<1, 2> &, double &)>;
+
+      /**
+       * Local residual and tangent of element k on its points (a, b, c,
+       * e), @p n_components unknowns each (2: u; 3: u, phi), point by
+       * point; @p history is the first quadrature point's history of the
+       * base cell. Updates the element's status from its effective gaps
+       * unless the active set is frozen.
+       */
+      void
+      assemble(const unsigned int           k,
+               const ElementKernel         &kernel,
+               const QuadratureHistory     &history,
+               const PointValues           &values,
+               const unsigned int           n_components,
+               std::array<unsigned int, 4> &points,
+               dealii::Vector<double>      &residual,
+               dealii::FullMatrix<double>  *tangent);
+
+      /// Forget the statuses (a new step starts from the indicators).
+      void
+      start_step();
+      /// Keep the statuses from now on (see freeze_active_set_after).
+      void
+      freeze_active_set()
+      {
+        frozen = true;
+      }
+      /// Whether a status changed since the last call of this function.
+      bool
+      active_set_changed();
+
+      unsigned int
+      n_elements() const
+      {
+        return mesh.cells.size();
+      }
+      unsigned int
+      n_active() const;
+      /// Counts and pressures at the last assembly.
+      ContactStatistics
+      statistics() const;
+      /// The contact mesh of the step.
+      const remeshing::ContactMesh &
+      contact_mesh() const
+      {
+        return mesh;
+      }
+      /// Gaps and multipliers of element k at its last assembly.
+      const contact::ContactQuantities &
+      quantities(const unsigned int k) const
+      {
+        return last_quantities[k];
+      }
+      contact::ContactStatus
+      status(const unsigned int k) const
+      {
+        return statuses[k];
+      }
+
+    private:
+      ContactParameters                          parameters;
+      double                                     E_min;
+      std::vector<remeshing::Point2>             X;
+      std::vector<std::array<unsigned int, 3>>   base_cells;
+      remeshing::ContactMesh                     mesh;
+      std::vector<contact::ContactDomainElement> elements;
+      std::vector<contact::ContactStatus>        statuses;
+      std::vector<contact::ContactQuantities>    last_quantities;
+      bool                                       frozen  = false;
+      bool                                       changed = false;
+    };
+  } // namespace solid
+} // namespace surfin

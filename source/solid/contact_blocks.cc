@@ -1,0 +1,121 @@
+#include <surfin/base/input_error.h>
+#include <surfin/solid/scene.h>
+
+namespace surfin
+{
+  namespace solid
+  {
+    namespace
+    {
+      const char *const block_names[2] = {"lower", "upper"};
+    }
+
+
+    void
+    ContactBlocks::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      using namespace dealii;
+      prm.enter_subsection("contact blocks");
+      prm.declare_entry("width",
+                        "1",
+                        Patterns::Double(),
+                        "Extent of both blocks in x (mm). Must be > 0.");
+      for (unsigned int b = 0; b < 2; ++b)
+        {
+          const std::string name = block_names[b];
+          prm.declare_entry(name + " height",
+                            "1",
+                            Patterns::Double(),
+                            "Extent of the " + name +
+                              " block in y (mm). Must be > 0.");
+          prm.declare_entry(name + " columns",
+                            b == 0 ? "10" : "11",
+                            Patterns::Integer(1),
+                            "Cells of the " + name +
+                              " block's seed grid along x.");
+          prm.declare_entry(name + " rows",
+                            b == 0 ? "10" : "11",
+                            Patterns::Integer(1),
+                            "Cells of the " + name +
+                              " block's seed grid along y.");
+        }
+      prm.declare_entry("initial gap",
+                        "0",
+                        Patterns::Double(),
+                        "Distance between the blocks at the start (mm); "
+                        "negative values make them overlap, which the "
+                        "program refuses.");
+      prm.declare_entry("top displacement",
+                        "-0.1",
+                        Patterns::Double(),
+                        "Final u_y of the top edge (mm), reached at the end "
+                        "time (linear ramp).");
+      prm.leave_subsection();
+    }
+
+
+    void
+    ContactBlocks::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "contact blocks", [&]() {
+        width = prm.get_double("width");
+        require_parameter(width > 0, "width", "must be > 0");
+        for (unsigned int b = 0; b < 2; ++b)
+          {
+            const std::string name = block_names[b];
+            heights[b]             = prm.get_double(name + " height");
+            columns[b]             = prm.get_integer(name + " columns");
+            rows[b]                = prm.get_integer(name + " rows");
+            require_parameter(heights[b] > 0, name + " height", "must be > 0");
+          }
+        initial_gap      = prm.get_double("initial gap");
+        top_displacement = prm.get_double("top displacement");
+      });
+    }
+
+
+    void
+    ContactBlocks::create_points(remeshing::PointCloud &cloud) const
+    {
+      cloud.resize(0);
+      for (unsigned int b = 0; b < 2; ++b)
+        {
+          const double y0 = b == 0 ? 0.0 : heights[0] + initial_gap;
+          for (unsigned int j = 0; j <= rows[b]; ++j)
+            for (unsigned int i = 0; i <= columns[b]; ++i)
+              {
+                std::uint8_t tags = 0;
+                if (i == 0)
+                  tags |= left;
+                if (i == columns[b])
+                  tags |= right;
+                if (b == 0 && j == 0)
+                  tags |= bottom;
+                if (b == 1 && j == rows[b])
+                  tags |= top | (i == 0 ? monitor : 0);
+                const unsigned int p =
+                  cloud.add_point(remeshing::Point2(width * i / columns[b],
+                                                    y0 +
+                                                      heights[b] * j / rows[b]),
+                                  tags);
+                cloud.group[p] = b;
+              }
+        }
+    }
+
+
+    PointCondition
+    ContactBlocks::condition(const std::uint8_t tags) const
+    {
+      PointCondition result;
+      if (tags & (bottom | top))
+        {
+          result.fixed[1] = true;
+          if (tags & top)
+            result.final_value[1] = top_displacement;
+          result.fixed[0] = (tags & left) != 0;
+        }
+      return result;
+    }
+  } // namespace solid
+} // namespace surfin

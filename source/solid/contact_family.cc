@@ -1,0 +1,278 @@
+#include <surfin/base/input_error.h>
+#include <surfin/solid/contact_family.h>
+
+#include <algorithm>
+
+namespace surfin
+{
+  namespace solid
+  {
+    void
+    ContactParameters::declare_parameters(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("contact");
+      prm.declare_entry("enable",
+                        "false",
+                        dealii::Patterns::Bool(),
+                        "Contact between the bodies of the scene by the "
+                        "contact domain method (section 4.2).");
+      prm.declare_entry("alpha stab",
+                        "0.01",
+                        dealii::Patterns::Double(0),
+                        "alpha_stab of the interior penalty tau = alpha_stab "
+                        "L / E_min (4.41): the regularisation of the "
+                        "stabilised Lagrange multipliers; small values "
+                        "enforce the gap more strictly.");
+      prm.declare_entry("friction coefficient",
+                        "0",
+                        dealii::Patterns::Double(0),
+                        "Coulomb coefficient mu of stick (4.40) and slip "
+                        "(2.52); 0: frictionless.");
+      prm.declare_entry("freeze active set after",
+                        "10",
+                        dealii::Patterns::Integer(1),
+                        "Newton iterations after which the active set "
+                        "stays as it is for the rest of the step, so that "
+                        "an element at the edge of the contact zone cannot "
+                        "switch forever.");
+      prm.enter_subsection("contact mesh");
+      remeshing::ContactMeshParameters::declare_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+
+    void
+    ContactParameters::parse_parameters(dealii::ParameterHandler &prm)
+    {
+      in_subsection(prm, "contact", [&]() {
+        enable                  = prm.get_bool("enable");
+        alpha_stab              = prm.get_double("alpha stab");
+        friction_coefficient    = prm.get_double("friction coefficient");
+        freeze_active_set_after = prm.get_integer("freeze active set after");
+        require_parameter(alpha_stab > 0.0,
+                          "alpha stab",
+                          "must be positive (tau = alpha_stab L / E_min)");
+        in_subsection(prm, "contact mesh", [&]() {
+          mesh.parse_parameters(prm);
+        });
+      });
+    }
+
+
+    ContactFamily::ContactFamily(const ContactParameters &parameters,
+                                 const double             E_min)
+        : parameters(parameters)
+        , E_min(E_min)
+    {
+    }
+
+
+    bool
+    ContactFamily::rebuild(const std::vector<remeshing::Point2> &X_n,
+                           const remeshing::Mesh                &bulk,
+                           const std::vector<unsigned int>      &body)
+    {
+      const auto previous = coupling_triangles();
+      X                   = X_n;
+      try
+        {
+          mesh =
+            remeshing::generate_contact_mesh(X, bulk, body, parameters.mesh);
+        }
+      catch (const remeshing::ContactMeshFailure &failure)
+        {
+          throw StepFailure(failure.what());
+        }
+      base_cells.clear();
+      elements.clear();
+      std::vector<remeshing::ContactCell> kept;
+      for (const auto &cell : mesh.cells)
+        {
+          const auto &corners = bulk.cells[cell.base_cell];
+          // An opposite node that is a corner of the base cell gives no
+          // contact (the filters leave none, but a folded boundary could).
+          if (std::count(corners.begin(), corners.end(), cell.nodes[2]) > 0)
+            continue;
+          kept.push_back(cell);
+          base_cells.push_back(corners);
+          elements.emplace_back(
+            std::array<dealii::Point<2>, 3>{
+              {X[cell.nodes[0]], X[cell.nodes[1]], X[cell.nodes[2]]}},
+            parameters.alpha_stab,
+            E_min);
+        }
+      mesh.cells = std::move(kept);
+      statuses.assign(elements.size(), contact::ContactStatus::inactive);
+      last_quantities.assign(elements.size(), contact::ContactQuantities());
+      start_step();
+      return coupling_triangles() != previous;
+    }
+
+
+    std::vector<std::array<unsigned int, 3>>
+    ContactFamily::coupling_triangles() const
+    {
+      std::vector<std::array<unsigned int, 3>> triangles;
+      for (unsigned int k = 0; k < mesh.cells.size(); ++k)
+        {
+          const auto &[a, b, c]      = mesh.cells[k].nodes;
+          const auto        &corners = base_cells[k];
+          const unsigned int e = corners[0] != a && corners[0] != b ? corners[0]
+                                 : corners[1] != a && corners[1] != b
+                                   ? corners[1]
+                                   : corners[2];
+          triangles.push_back({{a, b, c}});
+          triangles.push_back({{a, c, e}});
+        }
+      return triangles;
+    }
+
+
+    void
+    ContactFamily::start_step()
+    {
+      frozen  = false;
+      changed = false;
+    }
+
+
+    bool
+    ContactFamily::active_set_changed()
+    {
+      const bool result = changed;
+      changed           = false;
+      return result;
+    }
+
+
+    unsigned int
+    ContactFamily::n_active() const
+    {
+      return std::count_if(statuses.begin(),
+                           statuses.end(),
+                           [](const contact::ContactStatus status) {
+                             return status != contact::ContactStatus::inactive;
+                           });
+    }
+
+
+    ContactStatistics
+    ContactFamily::statistics() const
+    {
+      ContactStatistics result;
+      result.n_elements = elements.size();
+      bool first        = true;
+      for (unsigned int k = 0; k < elements.size(); ++k)
+        if (statuses[k] != contact::ContactStatus::inactive)
+          {
+            const double pressure = -last_quantities[k].normal_multiplier;
+            ++result.n_active;
+            result.min_pressure =
+              first ? pressure : std::min(result.min_pressure, pressure);
+            result.max_pressure =
+              first ? pressure : std::max(result.max_pressure, pressure);
+            first = false;
+          }
+      return result;
+    }
+
+
+    void
+    ContactFamily::assemble(const unsigned int           k,
+                            const ElementKernel         &kernel,
+                            const QuadratureHistory     &history,
+                            const PointValues           &values,
+                            const unsigned int           n_components,
+                            std::array<unsigned int, 4> &points,
+                            dealii::Vector<double>      &residual,
+                            dealii::FullMatrix<double>  *tangent)
+    {
+      const auto &nodes   = mesh.cells[k].nodes;
+      const auto &corners = base_cells[k];
+      points[0]           = nodes[0];
+      points[1]           = nodes[1];
+      points[2]           = nodes[2];
+      for (const unsigned int p : corners)
+        if (p != nodes[0] && p != nodes[1])
+          points[3] = p;
+
+      std::array<dealii::Tensor<1, 2>, 4> du;
+      std::array<double, 4>               phi;
+      for (unsigned int i = 0; i < 4; ++i)
+        values(points[i], du[i], phi[i]);
+
+      // The base cell's stress from its corners (in the cell's order).
+      std::array<dealii::Point<2>, 3>     X_corners;
+      std::array<dealii::Tensor<1, 2>, 3> du_corners;
+      std::array<double, 3>               phi_corners;
+      std::array<unsigned int, 3>         corner_point;
+      for (unsigned int v = 0; v < 3; ++v)
+        {
+          corner_point[v] =
+            std::find(points.begin(), points.end(), corners[v]) -
+            points.begin();
+          X_corners[v]   = X[corners[v]];
+          du_corners[v]  = du[corner_point[v]];
+          phi_corners[v] = phi[corner_point[v]];
+        }
+      dealii::SymmetricTensor<2, 2>                               sigma;
+      std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> d_sigma;
+      kernel.centre_stress(X_corners,
+                           history,
+                           du_corners,
+                           phi_corners,
+                           sigma,
+                           tangent ? &d_sigma : nullptr);
+
+      const std::array<dealii::Tensor<1, 2>, 3> du_abc = {
+        {du[0], du[1], du[2]}};
+      const auto &element = elements[k];
+      last_quantities[k]  = element.evaluate(du_abc, sigma);
+      if (!frozen)
+        {
+          // Switching tolerance: far below the gaps of a contact (about
+          // alpha_stab L p / E), far above round-off.
+          const auto status = contact::ContactDomainElement::indicated_status(
+            last_quantities[k],
+            parameters.friction_coefficient,
+            statuses[k],
+            1e-8 * element.base_length());
+          changed     = changed || status != statuses[k];
+          statuses[k] = status;
+        }
+
+      std::array<double, 6>      r;
+      dealii::FullMatrix<double> K_u, K_sigma;
+      element.assemble(du_abc,
+                       sigma,
+                       statuses[k],
+                       parameters.friction_coefficient,
+                       r,
+                       K_u,
+                       K_sigma);
+      const unsigned int n = 4 * n_components;
+      residual.reinit(n);
+      for (unsigned int i = 0; i < 6; ++i)
+        residual[(i / 2) * n_components + i % 2] = r[i];
+      if (!tangent)
+        return;
+      tangent->reinit(n, n);
+      for (unsigned int i = 0; i < 6; ++i)
+        {
+          const unsigned int row = (i / 2) * n_components + i % 2;
+          for (unsigned int j = 0; j < 6; ++j)
+            (*tangent)(row, (j / 2) * n_components + j % 2) += K_u(i, j);
+          // Through the bulk stress to the base cell's unknowns.
+          for (unsigned int v = 0; v < 3; ++v)
+            for (unsigned int c = 0; c < n_components; ++c)
+              {
+                const auto &ds = d_sigma[v][c];
+                (*tangent)(row, corner_point[v] * n_components + c) +=
+                  K_sigma(i, 0) * ds[0][0] + K_sigma(i, 1) * ds[1][1] +
+                  K_sigma(i, 2) * ds[0][1];
+              }
+        }
+    }
+  } // namespace solid
+} // namespace surfin
