@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -111,27 +112,29 @@ namespace surfin
       scene = create_scene(prm);
       prepare_output_directory(parameters.output_directory);
 
-      ElementSettings settings;
-      settings.type     = parameters.element;
-      settings.material = materials::SolidMaterial(parameters.material);
-      settings.stabilisation_over_shear =
-        parameters.element == ElementType::p1p1
-          ? parameters.stabilisation_factor /
-              parameters.material.moduli.shear_modulus
-          : 0.0;
-      settings.density    = parameters.density;
-      settings.inertia    = parameters.inertia;
-      settings.body_force = parameters.body_force;
-      kernel              = std::make_unique<ElementKernel>(settings);
-      if (parameters.contact.enable)
+      double E_min = std::numeric_limits<double>::max();
+      for (unsigned int b = 0; b < 2; ++b)
         {
-          // Young's modulus of the (one) material, E_min of (4.41).
-          const double K = parameters.material.moduli.bulk_modulus;
-          const double G = parameters.material.moduli.shear_modulus;
-          contact =
-            std::make_unique<ContactFamily>(parameters.contact,
-                                            9.0 * K * G / (3.0 * K + G));
+          const auto     &material = parameters.material_of(b);
+          ElementSettings settings;
+          settings.type     = parameters.element;
+          settings.material = materials::SolidMaterial(material);
+          settings.stabilisation_over_shear =
+            parameters.element == ElementType::p1p1
+              ? parameters.stabilisation_factor_of(b) /
+                  material.moduli.shear_modulus
+              : 0.0;
+          settings.density    = parameters.density;
+          settings.inertia    = parameters.inertia;
+          settings.body_force = parameters.body_force;
+          kernels[b]          = std::make_unique<ElementKernel>(settings);
+          const double K      = material.moduli.bulk_modulus;
+          const double G      = material.moduli.shear_modulus;
+          E_min               = std::min(E_min, 9.0 * K * G / (3.0 * K + G));
         }
+      // E_min of (4.41).
+      if (parameters.contact.enable)
+        contact = std::make_unique<ContactFamily>(parameters.contact, E_min);
 
       using namespace dealii;
       switch (parameters.element)
@@ -211,6 +214,22 @@ namespace surfin
           throw InputError("scene", problem.str());
         }
       return mesh;
+    }
+
+
+    const ElementKernel &
+    PFEMSolid::kernel_of(const unsigned int cell) const
+    {
+      return *kernels[std::min(state->cloud.group[state->mesh.cells[cell][0]],
+                               1u)];
+    }
+
+
+    bool
+    PFEMSolid::plastic() const
+    {
+      return kernels[0]->settings().material.has_history() ||
+             kernels[1]->settings().material.has_history();
     }
 
 
@@ -581,14 +600,15 @@ namespace surfin
       for_each_cell([&](const CellGeometry &geometry,
                         const LocalValues  &local) {
         const auto &dofs = local.dofs;
-        kernel->assemble(geometry,
-                         local.history,
-                         local.d,
-                         local.d_old,
-                         local.velocity,
-                         dt,
-                         cell_residual,
-                         with_matrix ? &cell_matrix : nullptr);
+        kernel_of(local.cell_index)
+          .assemble(geometry,
+                    local.history,
+                    local.d,
+                    local.d_old,
+                    local.velocity,
+                    dt,
+                    cell_residual,
+                    with_matrix ? &cell_matrix : nullptr);
         for (unsigned int i = 0; i < n; ++i)
           internal_forces[dofs[i]] += cell_residual[i];
         cell_residual *= -1.0;
@@ -674,7 +694,7 @@ namespace surfin
         {
           const unsigned int base = contact->contact_mesh().cells[k].base_cell;
           contact->assemble(k,
-                            *kernel,
+                            kernel_of(base),
                             state->history[base * quadrature.size()],
                             values,
                             n_components,
@@ -1090,18 +1110,19 @@ namespace surfin
 
       // The history at the end of the step, at the old quadrature points.
       using namespace dealii;
-      const bool plastic = kernel->settings().material.has_history();
+      const bool                     plastic = this->plastic();
       std::vector<QuadratureHistory> updated;
       if (moves_mesh() || plastic)
         {
           updated.resize(s.history.size());
           for_each_cell(
             [&](const CellGeometry &geometry, const LocalValues &local) {
-              kernel->updated_history(geometry,
-                                      local.history,
-                                      local.d,
-                                      updated.begin() +
-                                        local.cell_index * quadrature.size());
+              kernel_of(local.cell_index)
+                .updated_history(geometry,
+                                 local.history,
+                                 local.d,
+                                 updated.begin() +
+                                   local.cell_index * quadrature.size());
             });
         }
 
@@ -1316,15 +1337,15 @@ namespace surfin
       const std::size_t n_cells = s.mesh.cells.size();
       Vector<double>    pressure(n_cells), volume_ratio(n_cells),
         von_mises(n_cells), plastic_strain(n_cells);
-      for_each_cell(
-        [&](const CellGeometry &geometry, const LocalValues &local) {
-          const CellResults r =
-            kernel->cell_results(geometry, local.history, local.d);
-          pressure[local.cell_index]       = r.pressure;
-          volume_ratio[local.cell_index]   = r.J;
-          von_mises[local.cell_index]      = r.von_mises;
-          plastic_strain[local.cell_index] = r.plastic_strain;
-        });
+      for_each_cell([&](const CellGeometry &geometry,
+                        const LocalValues  &local) {
+        const CellResults r = kernel_of(local.cell_index)
+                                .cell_results(geometry, local.history, local.d);
+        pressure[local.cell_index]       = r.pressure;
+        volume_ratio[local.cell_index]   = r.J;
+        von_mises[local.cell_index]      = r.von_mises;
+        plastic_strain[local.cell_index] = r.plastic_strain;
+      });
 
       std::vector<std::string> names(2, "displacement");
       std::vector<DataComponentInterpretation::DataComponentInterpretation>
@@ -1350,7 +1371,7 @@ namespace surfin
       data_out.add_data_vector(von_mises,
                                "von_Mises",
                                DataOut<2>::type_cell_data);
-      if (kernel->settings().material.has_history())
+      if (plastic())
         data_out.add_data_vector(plastic_strain,
                                  "plastic_strain",
                                  DataOut<2>::type_cell_data);

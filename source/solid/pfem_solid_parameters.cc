@@ -48,6 +48,21 @@ namespace surfin
       }
       prm.leave_subsection();
 
+      prm.enter_subsection("material of body 1");
+      {
+        prm.declare_entry("own material",
+                          "false",
+                          Patterns::Bool(),
+                          "Whether body 1 of a scene with two bodies (the "
+                          "upper block, the cylinder) has the material "
+                          "below; otherwise it has that of subsection "
+                          "'material'. Density and stabilisation factor are "
+                          "those of 'material' and 'discretisation' (K/10 "
+                          "takes each body's own K).");
+        materials::SolidMaterialParameters::declare_parameters(prm);
+      }
+      prm.leave_subsection();
+
       prm.enter_subsection("loads");
       {
         prm.declare_entry("inertia",
@@ -212,12 +227,32 @@ namespace surfin
     }
 
 
+    const materials::SolidMaterialParameters &
+    PFEMSolidParameters::material_of(const unsigned int body) const
+    {
+      return body == 1 && body_1_own_material ? body_1_material : material;
+    }
+
+
+    double
+    PFEMSolidParameters::stabilisation_factor_of(const unsigned int body) const
+    {
+      return stabilisation_factor > 0.0
+               ? stabilisation_factor
+               : material_of(body).moduli.bulk_modulus / 10.0;
+    }
+
+
     void
     PFEMSolidParameters::parse_parameters(dealii::ParameterHandler &prm)
     {
       in_subsection(prm, "material", [&]() {
         material.parse_parameters(prm);
         density = prm.get_double("density");
+      });
+      in_subsection(prm, "material of body 1", [&]() {
+        body_1_own_material = prm.get_bool("own material");
+        body_1_material.parse_parameters(prm);
       });
 
       in_subsection(prm, "discretisation", [&]() {
@@ -232,7 +267,7 @@ namespace surfin
                               "stabilised (element = " +
                               element_type_name(element) + ")");
         if (stabilisation_factor_text == "K/10")
-          stabilisation_factor = material.moduli.bulk_modulus / 10.0;
+          stabilisation_factor = 0.0;
         else
           {
             std::istringstream in(stabilisation_factor_text);

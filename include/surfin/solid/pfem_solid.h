@@ -37,9 +37,12 @@ namespace surfin
       ElementType element                   = ElementType::p1p1;
       bool        remesh                    = true;
       std::string stabilisation_factor_text = "K/10";
-      double      stabilisation_factor      = 0.0;
+      /// alpha_s^phi of (4.7), or 0 for K/10 of each body's material.
+      double stabilisation_factor = 0.0;
       // Material and loads.
       materials::SolidMaterialParameters material;
+      bool                               body_1_own_material = false;
+      materials::SolidMaterialParameters body_1_material;
       double                             density = 1.0e-3;
       bool                               inertia = false;
       dealii::Tensor<1, 2>               body_force;
@@ -69,6 +72,13 @@ namespace surfin
       bool         print_timing     = true;
       bool         resume           = false;
       unsigned int restart_every    = 1;
+
+      /// The material of body @p body (points of that group).
+      const materials::SolidMaterialParameters &
+      material_of(const unsigned int body) const;
+      /// alpha_s^phi of (4.7) for body @p body.
+      double
+      stabilisation_factor_of(const unsigned int body) const;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -153,10 +163,18 @@ namespace surfin
         std::vector<std::pair<double, std::string>> vtu_records;
       };
 
-      PFEMSolidParameters            parameters;
-      dealii::ParameterHandler      &prm;
-      std::unique_ptr<Scene>         scene;
-      std::unique_ptr<ElementKernel> kernel;
+      PFEMSolidParameters       parameters;
+      dealii::ParameterHandler &prm;
+      std::unique_ptr<Scene>    scene;
+      /// The element kernel of body 0 and of body 1 (the same law unless
+      /// body 1 has its own material).
+      std::array<std::unique_ptr<ElementKernel>, 2> kernels;
+      /// The kernel of cell @p cell of the mesh in state.
+      const ElementKernel &
+      kernel_of(const unsigned int cell) const;
+      /// Whether a body's material has plastic history.
+      bool
+      plastic() const;
       /// The contact domain elements of the step (if contact is enabled).
       std::unique_ptr<ContactFamily> contact;
       /// Its state at the end of the last converged step (not in the restart
