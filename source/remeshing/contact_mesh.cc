@@ -261,6 +261,14 @@ namespace surfin
           const Point2  middle = Y[a] + 0.5 * (Y[b] - Y[a]);
           if (!((Y[opposite] - middle) * outward > 0.0))
             continue;
+          // Facing surfaces only: the opposite node's vertex normal points
+          // against the base side's. Without this filter a side of one
+          // body in line with a side of the other (two symmetry edges on
+          // the same line, the corners of stacked blocks) gives flat
+          // triangles whose gap is zero by geometry, and the lateral stress
+          // of the base body makes them active.
+          if (!(normal[opposite] * edge.normal < 0.0))
+            continue;
           if (!parameters.self_contact &&
               body[points[opposite]] == body[edge.a])
             continue;

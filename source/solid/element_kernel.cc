@@ -329,11 +329,11 @@ namespace surfin
 
     void
     ElementKernel::centre_stress(
-      const std::array<dealii::Point<2>, 3>                      &X,
-      const QuadratureHistory                                    &history,
-      const std::array<Tensor<1, 2>, 3>                          &du,
-      const std::array<double, 3>                                &phi,
-      dealii::SymmetricTensor<2, 2>                              &sigma,
+      const std::array<dealii::Point<2>, 3>                       &X,
+      const QuadratureHistory                                     &history,
+      const std::array<Tensor<1, 2>, 3>                           &du,
+      const std::array<double, 3>                                 &phi,
+      dealii::SymmetricTensor<2, 2>                               &sigma,
       std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> *d_sigma)
       const
     {
@@ -344,8 +344,8 @@ namespace surfin
       for (unsigned int a = 0; a < 3; ++a)
         {
           const dealii::Point<2> &p = X[(a + 1) % 3], &q = X[(a + 2) % 3];
-          grad_N[a][0]              = (p[1] - q[1]) / area2;
-          grad_N[a][1]              = (q[0] - p[0]) / area2;
+          grad_N[a][0] = (p[1] - q[1]) / area2;
+          grad_N[a][1] = (q[0] - p[0]) / area2;
         }
 
       // F = F_n + sum_a du_a (x) G_a with G_a = F_n^T grad N_a, as in
@@ -382,8 +382,8 @@ namespace surfin
         return;
 
       // d sigma = (A : dF_m F_m^T + P dF_m^T) / J_m - sigma (F_m^-T : dF_m).
-      const Tensor<2, 3> F_inv_T   = transpose(invert(F));
-      const Tensor<2, 3> F_m_inv_T = transpose(invert(F_m));
+      const Tensor<2, 3> F_inv_T    = transpose(invert(F));
+      const Tensor<2, 3> F_m_inv_T  = transpose(invert(F_m));
       const auto         d_sigma_of = [&](const Tensor<2, 3> &dF_m) {
         const Tensor<2, 3> dP = dealii::double_contract<2, 0, 3, 1>(A, dF_m);
         const Tensor<2, 3> d_sigma3 =
@@ -404,15 +404,13 @@ namespace surfin
                 dF[c][L] = G[a][L];
               // (4.4): F~ = (phi / J)^(1/3) F.
               const Tensor<2, 3> dF_m =
-                mixed ? Tensor<2, 3>(scale * dF - F_m *
-                                                    scalar_product(F_inv_T, dF) /
-                                                    3.0) :
-                        dF;
+                mixed ? Tensor<2, 3>(scale * dF -
+                                     F_m * scalar_product(F_inv_T, dF) / 3.0)
+                      : dF;
               (*d_sigma)[a][c] = d_sigma_of(dF_m);
             }
-          (*d_sigma)[a][2] =
-            mixed ? d_sigma_of(F_m / (9.0 * phi_mean)) :
-                    dealii::SymmetricTensor<2, 2>();
+          (*d_sigma)[a][2] = mixed ? d_sigma_of(F_m / (9.0 * phi_mean))
+                                   : dealii::SymmetricTensor<2, 2>();
         }
     }
 

@@ -690,6 +690,7 @@ namespace surfin
       Vector<double>                residual;
       FullMatrix<double>            matrix;
       std::vector<global_dof_index> dofs(4 * n_components);
+      contact_forces.reinit(n_dofs);
       for (unsigned int k = 0; k < contact->n_elements(); ++k)
         {
           const unsigned int base = contact->contact_mesh().cells[k].base_cell;
@@ -705,7 +706,10 @@ namespace surfin
             for (unsigned int c = 0; c < n_components; ++c)
               dofs[i * n_components + c] = point_dofs[points[i]][c];
           for (unsigned int i = 0; i < dofs.size(); ++i)
-            internal_forces[dofs[i]] += residual[i];
+            {
+              internal_forces[dofs[i]] += residual[i];
+              contact_forces[dofs[i]] += residual[i];
+            }
           residual *= -1.0;
           if (with_matrix)
             constraints.distribute_local_to_global(
@@ -1316,6 +1320,72 @@ namespace surfin
       return remeshing::volume_weighted_nodal_average(state->cloud.X,
                                                       state->mesh,
                                                       cell_values);
+    }
+
+
+    void
+    PFEMSolid::write_contact(const unsigned int index) const
+    {
+      const auto &cloud    = state->cloud;
+      const auto  position = [&](const unsigned int p) {
+        dealii::Point<2> x = cloud.X[p];
+        for (unsigned int c = 0; c < 2; ++c)
+          x[c] += state->solution[point_dofs[p][c]];
+        return x;
+      };
+      const auto file = [&](const std::string &kind) {
+        std::ostringstream name;
+        name << parameters.output_directory << "/contact-" << kind << '-'
+             << std::setw(5) << std::setfill('0') << index << ".csv";
+        return std::ofstream(name.str());
+      };
+
+      std::ofstream elements = file("elements");
+      elements << std::setprecision(10)
+               << "x,y,pressure,normal_gap,tangential_gap,status,base_body\n";
+      for (unsigned int k = 0; k < contact->n_elements(); ++k)
+        {
+          const auto &nodes  = contact->contact_mesh().cells[k].nodes;
+          const auto  middle = position(nodes[0]) +
+                              0.5 * (position(nodes[1]) - position(nodes[0]));
+          const auto &q = contact->quantities(k);
+          elements << middle[0] << ',' << middle[1] << ','
+                   << -q.normal_multiplier << ',' << q.normal_gap << ','
+                   << q.tangential_gap << ','
+                   << static_cast<int>(contact->status(k)) << ','
+                   << cloud.group[nodes[0]] << '\n';
+        }
+
+      // The contact force on each boundary point, and as a pressure: its
+      // component along the outward normal (mean of the adjacent boundary
+      // edges') over half the adjacent edges' length.
+      std::vector<dealii::Tensor<1, 2>> normal(cloud.size());
+      std::vector<double>               length(cloud.size(), 0.0);
+      for (const auto &[a, b] : state->mesh.boundary_edges)
+        {
+          const dealii::Tensor<1, 2> t = position(b) - position(a);
+          const dealii::Tensor<1, 2> n({t[1], -t[0]});
+          for (const unsigned int p : {a, b})
+            {
+              normal[p] += n / t.norm();
+              length[p] += 0.5 * t.norm();
+            }
+        }
+      std::ofstream nodes = file("nodes");
+      nodes << std::setprecision(10) << "x,y,force_x,force_y,pressure,body\n";
+      for (unsigned int p = 0; p < cloud.size(); ++p)
+        {
+          if (length[p] == 0.0 || point_dofs[p][0] == invalid_dof)
+            continue;
+          const dealii::Tensor<1, 2> f({contact_forces[point_dofs[p][0]],
+                                        contact_forces[point_dofs[p][1]]});
+          if (f.norm() == 0.0)
+            continue;
+          const auto x = position(p);
+          nodes << x[0] << ',' << x[1] << ',' << -f[0] << ',' << -f[1] << ','
+                << f * normal[p] / normal[p].norm() / length[p] << ','
+                << cloud.group[p] << '\n';
+        }
     }
 
 

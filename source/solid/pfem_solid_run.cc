@@ -119,7 +119,13 @@ namespace surfin
             {
               const unsigned int iterations = solve_step(target, dt);
               if (contact)
-                contact_statistics = contact->statistics();
+                {
+                  contact_statistics = contact->statistics();
+                  // Before the contact mesh of the next step replaces this
+                  // one's.
+                  if (std::abs(target - state->next_output_time) <= eps)
+                    write_contact(state->output_index + 1);
+                }
               const double reaction = reaction_force();
               const double monitor  = monitor_displacement();
               accept_step(dt);

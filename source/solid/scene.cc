@@ -11,17 +11,21 @@ namespace surfin
       prm.declare_entry("type",
                         "rectangle block",
                         dealii::Patterns::Selection(
-                          "rectangle block|Cook's membrane|contact blocks"),
+                          "rectangle block|Cook's membrane|contact blocks|"
+                          "cylinder on block"),
                         "rectangle block: the rubber blocks of 4.1.3 "
                         "(subsections 'geometry', 'boundary conditions'); "
                         "Cook's membrane: section 4.5.1 (subsection "
                         "\"Cook's membrane\"); contact blocks: two "
                         "stacked blocks in contact (subsection \"contact "
-                        "blocks\").");
+                        "blocks\"); cylinder on block: a half cylinder "
+                        "pressed onto a block (subsection \"cylinder on "
+                        "block\").");
       prm.leave_subsection();
       RectangleBlock::declare_parameters(prm);
       CooksMembrane::declare_parameters(prm);
       ContactBlocks::declare_parameters(prm);
+      CylinderOnBlock::declare_parameters(prm);
     }
 
 
@@ -34,6 +38,8 @@ namespace surfin
         scene = std::make_unique<CooksMembrane>();
       else if (prm.get("type") == "contact blocks")
         scene = std::make_unique<ContactBlocks>();
+      else if (prm.get("type") == "cylinder on block")
+        scene = std::make_unique<CylinderOnBlock>();
       else
         scene = std::make_unique<RectangleBlock>();
       prm.leave_subsection();

@@ -7,10 +7,10 @@
 // still separates the boundaries) and 5 % (the shrinkage doubles until the
 // CDT succeeds); with the blocks apart by 0.6 (alpha = 6 keeps triangles
 // across gaps of a few elements: they are inactive) and by 3 (none). Also
-// counted: the contact triangles at the blocks' corners (base on a side
-// edge, opposite node the other block's corner). Both size measures of the
-// reverse alpha test: the thesis' circumradius leaves holes in the closed
-// contact, the distance from the base side does not.
+// counted: contact triangles off the interface (none: the facing-surfaces
+// filter drops the flat ones between the blocks' sides, which are in line).
+// Both size measures of the reverse alpha test: the thesis' circumradius leaves
+// holes in the closed contact, the distance from the base side does not.
 #include <surfin/remeshing/alpha_shape_mesher.h>
 #include <surfin/remeshing/contact_mesh.h>
 

@@ -96,7 +96,10 @@ namespace surfin
      * 3. the filters: a candidate needs exactly one boundary edge (its base
      *    side) and its third node on the outer side of it, by the mean of
      *    the two vertex normals; its third node must be on another body
-     *    (or on the same one with self-contact);
+     *    (or on the same one with self-contact), and (added to the
+     *    thesis' filters) its vertex normal must point against the base
+     *    side's normal: the surfaces face each other, which drops the flat
+     *    triangles between sides in line (symmetry edges, block corners);
      * 4. the reverse alpha test: a candidate is dropped where its size
      *    exceeds alpha l_char^glob, l_char^glob = (2 l_ave + l_min) / 3
      *    (4.49) of the candidates' base sides (their other edges span the

@@ -148,14 +148,13 @@ namespace surfin
        * elements). Throws StepFailure where J <= 0 or the return map fails.
        */
       void
-      centre_stress(
-        const std::array<dealii::Point<2>, 3>                      &X,
-        const QuadratureHistory                                    &history,
-        const std::array<dealii::Tensor<1, 2>, 3>                  &du,
-        const std::array<double, 3>                                &phi,
-        dealii::SymmetricTensor<2, 2>                              &sigma,
-        std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> *d_sigma)
-        const;
+      centre_stress(const std::array<dealii::Point<2>, 3>     &X,
+                    const QuadratureHistory                   &history,
+                    const std::array<dealii::Tensor<1, 2>, 3> &du,
+                    const std::array<double, 3>               &phi,
+                    dealii::SymmetricTensor<2, 2>             &sigma,
+                    std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3>
+                      *d_sigma) const;
 
       const ElementSettings &
       settings() const

@@ -227,6 +227,8 @@ namespace surfin
       /// The element residuals of the last assembly summed without the
       /// constraints (internal and inertia forces per dof).
       dealii::Vector<double> internal_forces;
+      /// The part of internal_forces of the contact elements.
+      dealii::Vector<double> contact_forces;
       /// Dof of component c at point p (invalid where p is in no cell).
       std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
       /// Vertical dofs of the loaded points, whose reactions are summed.
@@ -379,6 +381,21 @@ namespace surfin
       monitor_displacement() const;
       void
       write_vtu(const unsigned int index);
+      /**
+       * contact-elements-<index>.csv: per contact element of the converged
+       * step the present midpoint of its base side, the multiplier as a
+       * pressure -lambda_N, the gaps (g_N)_3 and (g_T)_3, the status (0
+       * inactive, 1 stick, 2 slip) and the body of the base side.
+       * contact-nodes-<index>.csv: per boundary point with a contact force
+       * its position, the force on it and the contact pressure (the force
+       * along the inward normal over the point's share of the boundary).
+       * Each element carries half of its base side's traction ((4.38): the
+       * contact domain is covered by the elements of both bodies), so the
+       * pressure of the interface is that of the nodal forces, not an
+       * element's -lambda_N.
+       */
+      void
+      write_contact(const unsigned int index) const;
       /**
        * The state in restart.bin; with @p with_solver_history also what the
        * linear solves carry over from earlier steps (reused LU factors, as
