@@ -45,6 +45,19 @@ namespace surfin
                         "Distance between the blocks at the start (mm); "
                         "negative values make them overlap, which the "
                         "program refuses.");
+      prm.declare_entry("held in x",
+                        "left corners",
+                        Patterns::Selection(
+                          "left corners|bottom and top edges"),
+                        "left corners: only the left ends of the bottom and "
+                        "top edges are fixed in x (homogeneous states); "
+                        "bottom and top edges: both edges are held in x, the "
+                        "top one moved by the top displacement x.");
+      prm.declare_entry("top displacement x",
+                        "0",
+                        Patterns::Double(),
+                        "Final u_x of the top edge (mm) when the edges are "
+                        "held in x (linear ramp, with the vertical one).");
       prm.declare_entry("top displacement",
                         "-0.1",
                         Patterns::Double(),
@@ -68,8 +81,14 @@ namespace surfin
             rows[b]                = prm.get_integer(name + " rows");
             require_parameter(heights[b] > 0, name + " height", "must be > 0");
           }
-        initial_gap      = prm.get_double("initial gap");
-        top_displacement = prm.get_double("top displacement");
+        initial_gap        = prm.get_double("initial gap");
+        top_displacement   = prm.get_double("top displacement");
+        edges_held_in_x    = prm.get("held in x") == "bottom and top edges";
+        top_displacement_x = prm.get_double("top displacement x");
+        require_parameter(edges_held_in_x || top_displacement_x == 0.0,
+                          "top displacement x",
+                          "is given, but the top edge is held in x only with "
+                          "held in x = bottom and top edges");
       });
     }
 
@@ -113,7 +132,9 @@ namespace surfin
           result.fixed[1] = true;
           if (tags & top)
             result.final_value[1] = top_displacement;
-          result.fixed[0] = (tags & left) != 0;
+          result.fixed[0] = edges_held_in_x || (tags & left) != 0;
+          if (edges_held_in_x && (tags & top))
+            result.final_value[0] = top_displacement_x;
         }
       return result;
     }

@@ -360,7 +360,7 @@ namespace surfin
         tangent_lu_valid = false;
 
       monitor_point = numbers::invalid_unsigned_int;
-      reaction_dofs.clear();
+      reaction_points.clear();
       for (unsigned int p = 0; p < cloud.size(); ++p)
         {
           if (point_dofs[p][0] == invalid_dof)
@@ -368,7 +368,7 @@ namespace surfin
           if (cloud.boundary_tags[p] & scene->monitor_tag())
             monitor_point = p;
           if (cloud.boundary_tags[p] & scene->reaction_tag())
-            reaction_dofs.push_back(point_dofs[p][1]);
+            reaction_points.push_back(p);
         }
 
       // TRI6: mid-edge dofs of boundary edges whose end points both carry a
@@ -997,7 +997,7 @@ namespace surfin
 
 
     double
-    PFEMSolid::reaction_force() const
+    PFEMSolid::reaction_force(const unsigned int component) const
     {
       // The internal (and inertia) forces at the loaded dofs, without the
       // constraints, of the last assembly (the converged Newton iterate):
@@ -1011,8 +1011,8 @@ namespace surfin
           residual[b] += 0.5 * residual[mid];
         }
       double force = 0.0;
-      for (const auto dof : reaction_dofs)
-        force += residual[dof];
+      for (const unsigned int p : reaction_points)
+        force += residual[point_dofs[p][component]];
       return force;
     }
 
@@ -1372,7 +1372,8 @@ namespace surfin
             }
         }
       std::ofstream nodes = file("nodes");
-      nodes << std::setprecision(10) << "x,y,force_x,force_y,pressure,body\n";
+      nodes << std::setprecision(10)
+            << "x,y,force_x,force_y,pressure,shear,body\n";
       for (unsigned int p = 0; p < cloud.size(); ++p)
         {
           if (length[p] == 0.0 || point_dofs[p][0] == invalid_dof)
@@ -1381,9 +1382,11 @@ namespace surfin
                                         contact_forces[point_dofs[p][1]]});
           if (f.norm() == 0.0)
             continue;
-          const auto x = position(p);
+          const auto                 x = position(p);
+          const dealii::Tensor<1, 2> n = normal[p] / normal[p].norm();
           nodes << x[0] << ',' << x[1] << ',' << -f[0] << ',' << -f[1] << ','
-                << f * normal[p] / normal[p].norm() / length[p] << ','
+                << f * n / length[p] << ','
+                << (f[0] * n[1] - f[1] * n[0]) / length[p] << ','
                 << cloud.group[p] << '\n';
         }
     }

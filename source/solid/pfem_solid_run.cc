@@ -23,12 +23,12 @@ namespace surfin
       const std::string csv_header =
         "step,time,load_factor,reaction_force_y,monitor_uy,newton_iterations,"
         "dt,n_elements,n_changed_elements,n_rollbacks,n_points,"
-        "n_points_inserted,n_points_removed\n";
+        "n_points_inserted,n_points_removed,reaction_force_x\n";
 
       // Bumped whenever the layout of the state changes (0002: plastic
       // history per quadrature point; 0003: the solver history after the
-      // state; 0004: the points' temperature).
-      constexpr std::uint64_t restart_magic = 0x73757266696e0004ull;
+      // state; 0004: the points' temperature; 0005: the horizontal reaction).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0005ull;
     } // namespace
 
 
@@ -69,16 +69,17 @@ namespace surfin
       unsigned int steps_done = 0;
       // The summary of the state reached, written to summary.json.
       const auto summarise = [&](const std::string &stop_reason) {
-        summary.final_time           = state->time;
-        summary.final_reaction_force = state->reaction_force;
-        summary.final_monitor_uy     = state->monitor_uy;
-        summary.n_steps              = state->step;
-        summary.n_rollbacks          = state->n_rollbacks;
-        summary.n_newton_iterations  = state->n_newton;
-        summary.completed            = state->time >= end - eps;
-        summary.stop_reason          = stop_reason;
-        summary.contact              = contact_statistics;
-        summary.steps_this_run       = steps_done;
+        summary.final_time             = state->time;
+        summary.final_reaction_force   = state->reaction_force;
+        summary.final_reaction_force_x = state->reaction_force_x;
+        summary.final_monitor_uy       = state->monitor_uy;
+        summary.n_steps                = state->step;
+        summary.n_rollbacks            = state->n_rollbacks;
+        summary.n_newton_iterations    = state->n_newton;
+        summary.completed              = state->time >= end - eps;
+        summary.stop_reason            = stop_reason;
+        summary.contact                = contact_statistics;
+        summary.steps_this_run         = steps_done;
         summary.loop_wall_time =
           std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                         wall_start)
@@ -126,8 +127,9 @@ namespace surfin
                   if (std::abs(target - state->next_output_time) <= eps)
                     write_contact(state->output_index + 1);
                 }
-              const double reaction = reaction_force();
-              const double monitor  = monitor_displacement();
+              const double reaction   = reaction_force(1);
+              const double reaction_x = reaction_force(0);
+              const double monitor    = monitor_displacement();
               accept_step(dt);
               const RemeshStatistics remeshed =
                 moves_mesh() ? remesh() : RemeshStatistics();
@@ -137,15 +139,17 @@ namespace surfin
               s.time   = target;
               s.step += 1;
               s.n_newton += iterations;
-              s.reaction_force = reaction;
-              s.monitor_uy     = monitor;
+              s.reaction_force   = reaction;
+              s.reaction_force_x = reaction_x;
+              s.monitor_uy       = monitor;
               std::ostringstream row;
               row << std::setprecision(12) << s.step << ',' << s.time << ','
                   << load_factor(s.time) << ',' << reaction << ',' << monitor
                   << ',' << iterations << ',' << dt << ','
                   << s.mesh.cells.size() << ',' << n_changed << ','
                   << s.n_rollbacks << ',' << s.cloud.size() << ','
-                  << remeshed.n_inserted << ',' << remeshed.n_removed << '\n';
+                  << remeshed.n_inserted << ',' << remeshed.n_removed << ','
+                  << reaction_x << '\n';
               s.csv_rows += row.str();
               std::ofstream(csv_file, std::ios::app) << row.str();
 
@@ -184,7 +188,8 @@ namespace surfin
                           << remeshed.n_removed;
               if (contact)
                 std::cout << "  contact " << contact_statistics.n_active << "/"
-                          << contact_statistics.n_elements;
+                          << contact_statistics.n_elements
+                          << "  F_x = " << std::setprecision(6) << reaction_x;
               std::cout << "  F_y = " << std::setprecision(6) << reaction
                         << "  u_y = " << monitor;
               if (parameters.print_timing)
@@ -275,6 +280,8 @@ namespace surfin
           << "  \"final_time\": " << summary.final_time << ",\n"
           << "  \"final_reaction_force_y\": " << summary.final_reaction_force
           << ",\n"
+          << "  \"final_reaction_force_x\": " << summary.final_reaction_force_x
+          << ",\n"
           << "  \"final_monitor_uy\": " << summary.final_monitor_uy << ",\n"
           << "  \"steps\": " << summary.n_steps << ",\n"
           << "  \"rollbacks\": " << summary.n_rollbacks << ",\n"
@@ -317,6 +324,7 @@ namespace surfin
         field(s.n_rollbacks);
         field(s.n_newton);
         field(s.reaction_force);
+        field(s.reaction_force_x);
         field(s.monitor_uy);
         field(s.cloud.X);
         field(s.cloud.u);

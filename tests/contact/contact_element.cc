@@ -148,6 +148,16 @@ main()
               << r[4] << std::endl;
   }
 
+  // Slip: at the opposite node the tangential force is mu times the
+  // normal one (Coulomb).
+  {
+    std::array<double, 6> r;
+    FullMatrix<double>    K, K_sigma;
+    element.assemble(du, sigma, ContactStatus::slip, 0.3, r, K, K_sigma);
+    std::cout << "slip at mu = 0.3: |r_x| / |r_y| at c = "
+              << std::abs(r[4] / r[5]) << std::endl;
+  }
+
   check_tangent(element, du, sigma, ContactStatus::stick, 0.3);
   check_tangent(element, du, sigma, ContactStatus::slip, 0.3);
   check_tangent(element, du, sigma, ContactStatus::slip, 0.0);

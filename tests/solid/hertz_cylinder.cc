@@ -35,9 +35,9 @@ namespace
         std::replace(line.begin(), line.end(), ',', ' ');
         std::istringstream row(line);
         NodalPressure      node;
-        double             y, force_x;
+        double             y, force_x, shear;
         row >> node.x >> y >> force_x >> node.force_y >> node.pressure >>
-          node.body;
+          shear >> node.body;
         nodes.push_back(node);
       }
     return nodes;

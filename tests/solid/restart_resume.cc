@@ -7,6 +7,8 @@
 // (2) The thesis' elastoplastic Cook's membrane, P1P1 PFEM with point
 // insertion: the plastic history (F_p, eps_p) and a point cloud that grows
 // after the interruption.
+// (3) Two blocks sliding on each other under friction, PFEM: the contact
+// mesh and its active set rebuilt from the restart file.
 #include "solid_test_tools.h"
 
 #include <cstring>
@@ -86,6 +88,18 @@ main()
              "point adaptivity/l_seed=2.5"},
             95,
             85);
+      check("contact_patch_test",
+            {"output/vtu every=0",
+             "discretisation/method=PFEM",
+             "contact blocks/held in x=bottom and top edges",
+             "contact blocks/top displacement x=0.02",
+             "contact blocks/top displacement=-0.01",
+             "contact/friction coefficient=0.2",
+             "time/output interval=0.1",
+             "time/initial time step=0.1",
+             "restart/every=3"},
+            10,
+            5);
     }
   catch (const std::exception &exception)
     {

@@ -89,13 +89,14 @@ namespace surfin
     /// Key results of a run (written to summary.json, used by tests).
     struct RunSummary
     {
-      double       final_time           = 0.0;
-      double       final_reaction_force = 0.0;
-      double       final_monitor_uy     = 0.0;
-      unsigned int n_steps              = 0;
-      unsigned int n_rollbacks          = 0;
-      unsigned int n_newton_iterations  = 0;
-      bool         completed            = false;
+      double       final_time             = 0.0;
+      double       final_reaction_force   = 0.0;
+      double       final_reaction_force_x = 0.0;
+      double       final_monitor_uy       = 0.0;
+      unsigned int n_steps                = 0;
+      unsigned int n_rollbacks            = 0;
+      unsigned int n_newton_iterations    = 0;
+      bool         completed              = false;
       /// "end time reached", "stop after steps", "time step below the
       /// minimum", or the signal that stopped the run ("SIGTERM").
       std::string stop_reason;
@@ -150,6 +151,7 @@ namespace surfin
         unsigned int n_rollbacks      = 0;
         unsigned int n_newton         = 0;
         double       reaction_force   = 0.0;
+        double       reaction_force_x = 0.0;
         double       monitor_uy       = 0.0;
 
         remeshing::PointCloud          cloud;
@@ -231,8 +233,8 @@ namespace surfin
       dealii::Vector<double> contact_forces;
       /// Dof of component c at point p (invalid where p is in no cell).
       std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
-      /// Vertical dofs of the loaded points, whose reactions are summed.
-      std::vector<dealii::types::global_dof_index> reaction_dofs;
+      /// The points whose reactions are summed (the scene's reaction tag).
+      std::vector<unsigned int> reaction_points;
       unsigned int monitor_point = dealii::numbers::invalid_unsigned_int;
 
       // The state of the run: what a rollback or restart restores.
@@ -373,10 +375,11 @@ namespace surfin
       void
       nodal_to_dofs(const std::vector<remeshing::Vector2> &values,
                     dealii::Vector<double>                &vector) const;
-      /// Vertical reaction on the reaction dofs at the converged solution
-      /// (from the last assembly of solve_step()).
+      /// Component @p component (0: x, 1: y) of the reaction on the
+      /// reaction points at the converged solution (from the last assembly
+      /// of solve_step()).
       double
-      reaction_force() const;
+      reaction_force(const unsigned int component) const;
       double
       monitor_displacement() const;
       void
@@ -387,8 +390,10 @@ namespace surfin
        * pressure -lambda_N, the gaps (g_N)_3 and (g_T)_3, the status (0
        * inactive, 1 stick, 2 slip) and the body of the base side.
        * contact-nodes-<index>.csv: per boundary point with a contact force
-       * its position, the force on it and the contact pressure (the force
-       * along the inward normal over the point's share of the boundary).
+       * its position, the force on it, the contact pressure (the force
+       * along the inward normal over the point's share of the boundary)
+       * and the shear traction (the force along the boundary, which runs
+       * with the body on its left, over the same share).
        * Each element carries half of its base side's traction ((4.38): the
        * contact domain is covered by the elements of both bodies), so the
        * pressure of the interface is that of the nodal forces, not an

@@ -178,7 +178,9 @@ namespace surfin
      * moves in y by the top displacement (linear ramp), and the left
      * corners of both edges are fixed in x; everything else is free, so
      * that a homogeneous material gives a homogeneous state (the contact
-     * patch test). Reported: the vertical reaction of the top edge and the
+     * patch test). Alternatively the bottom and top edges are held in x,
+     * the top moved by a horizontal displacement (sliding under
+     * friction). Reported: the vertical reaction of the top edge and the
      * vertical displacement of its left corner.
      */
     class ContactBlocks : public Scene
@@ -212,6 +214,10 @@ namespace surfin
       std::array<unsigned int, 2> rows             = {{10, 11}};
       double                      initial_gap      = 0.0;
       double                      top_displacement = -0.1;
+      /// Whether the bottom and top edges are held in x (the top moved by
+      /// top_displacement_x), else only their left corners (at x = 0).
+      bool   edges_held_in_x    = false;
+      double top_displacement_x = 0.0;
     };
 
 
