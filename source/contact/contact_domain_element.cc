@@ -157,7 +157,8 @@ namespace surfin
       const double                               mu,
       std::array<double, 6>                     &residual,
       dealii::FullMatrix<double>                &d_residual_d_u,
-      dealii::FullMatrix<double>                &d_residual_d_sigma) const
+      dealii::FullMatrix<double>                &d_residual_d_sigma,
+      const double                               slip_direction) const
     {
       residual.fill(0.0);
       d_residual_d_u.reinit(6, 6);
@@ -184,7 +185,9 @@ namespace surfin
       if (status == ContactStatus::slip)
         {
           // (2.52): the sliding traction mu |lambda_N| sign(lambda_T).
-          const double sign = lambda_T.val() < 0.0 ? -1.0 : 1.0;
+          const double sign = slip_direction != 0.0  ? slip_direction
+                              : lambda_T.val() < 0.0 ? -1.0
+                                                     : 1.0;
           lambda_T          = mu * sign * std::abs(lambda_N);
         }
 

@@ -29,12 +29,14 @@ namespace surfin
                         "Coulomb coefficient mu of stick (4.40) and slip "
                         "(2.52); 0: frictionless.");
       prm.declare_entry("freeze active set after",
-                        "10",
+                        "4",
                         dealii::Patterns::Integer(1),
                         "Newton iterations after which the active set "
                         "stays as it is for the rest of the step, so that "
                         "an element at the edge of the contact zone cannot "
-                        "switch forever.");
+                        "switch forever (with 10, the whole roller of "
+                        "hertz_cylinder.prm and frictional loads cycled "
+                        "until the time step collapsed).");
       prm.enter_subsection("contact mesh");
       remeshing::ContactMeshParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -104,6 +106,7 @@ namespace surfin
         }
       mesh.cells = std::move(kept);
       statuses.assign(elements.size(), contact::ContactStatus::inactive);
+      slip_directions.assign(elements.size(), 1.0);
       last_quantities.assign(elements.size(), contact::ContactQuantities());
       start_step();
       return coupling_triangles() != previous;
@@ -238,8 +241,13 @@ namespace surfin
             parameters.friction_coefficient,
             statuses[k],
             1e-8 * element.base_length());
-          changed     = changed || status != statuses[k];
-          statuses[k] = status;
+          const double direction =
+            last_quantities[k].tangential_multiplier < 0.0 ? -1.0 : 1.0;
+          changed = changed || status != statuses[k] ||
+                    (status == contact::ContactStatus::slip &&
+                     direction != slip_directions[k]);
+          statuses[k]        = status;
+          slip_directions[k] = direction;
         }
 
       std::array<double, 6>      r;
@@ -250,7 +258,8 @@ namespace surfin
                        parameters.friction_coefficient,
                        r,
                        K_u,
-                       K_sigma);
+                       K_sigma,
+                       slip_directions[k]);
       const unsigned int n = 4 * n_components;
       residual.reinit(n);
       for (unsigned int i = 0; i < 6; ++i)

@@ -71,6 +71,23 @@ namespace surfin
                         Patterns::Double(0),
                         "Growth g of the spacing h = h_0 + g r with the "
                         "distance r from the first contact point.");
+      prm.declare_entry("full model",
+                        "false",
+                        Patterns::Bool(),
+                        "The whole roller instead of the half model with "
+                        "the symmetry line x = 0 (needed for tangential "
+                        "loads).");
+      prm.declare_entry("tangential displacement",
+                        "0",
+                        Patterns::Double(),
+                        "Full model: final u_x of the cylinder's top edge "
+                        "(mm), applied after the normal one.");
+      prm.declare_entry("normal stage",
+                        "1",
+                        Patterns::Double(),
+                        "Fraction of the end time over which the top "
+                        "displacement ramps up; the tangential one ramps up "
+                        "over the rest. In (0, 1].");
       prm.declare_entry("top displacement",
                         "-1.55",
                         Patterns::Double(),
@@ -84,12 +101,26 @@ namespace surfin
     CylinderOnBlock::parse_parameters(dealii::ParameterHandler &prm)
     {
       in_subsection(prm, "cylinder on block", [&]() {
-        radius           = prm.get_double("radius");
-        half_width       = prm.get_double("half width");
-        height           = prm.get_double("height");
-        contact_spacing  = prm.get_double("contact spacing");
-        growth           = prm.get_double("growth");
-        top_displacement = prm.get_double("top displacement");
+        radius                  = prm.get_double("radius");
+        half_width              = prm.get_double("half width");
+        height                  = prm.get_double("height");
+        contact_spacing         = prm.get_double("contact spacing");
+        growth                  = prm.get_double("growth");
+        top_displacement        = prm.get_double("top displacement");
+        full_model              = prm.get_bool("full model");
+        tangential_displacement = prm.get_double("tangential displacement");
+        normal_stage            = prm.get_double("normal stage");
+        require_parameter(normal_stage > 0 && normal_stage <= 1,
+                          "normal stage",
+                          "must lie in (0, 1]");
+        require_parameter(full_model || tangential_displacement == 0.0,
+                          "tangential displacement",
+                          "is given, but the half model has the symmetry "
+                          "line x = 0 (set full model = true)");
+        require_parameter(normal_stage < 1 || tangential_displacement == 0.0,
+                          "normal stage",
+                          "= 1 leaves no time for the tangential "
+                          "displacement");
         require_parameter(radius > 0, "radius", "must be > 0");
         require_parameter(half_width > radius,
                           "half width",
@@ -113,24 +144,38 @@ namespace surfin
       cloud.resize(0);
       const double tol = 1e-9 * R;
 
+      const bool full = full_model;
       for (unsigned int b = 0; b < 2; ++b)
         {
-          // The boundary, counter-clockwise from the first contact point.
+          // The boundary, counter-clockwise, through the first contact
+          // point.
           std::vector<std::function<Point2(double)>> curves;
-          if (b == 0)
+          const auto arc = [&](const double from, const double to) {
+            return [&, from, to](double t) {
+              // Angles from the lowest point (exactly the origin).
+              const double angle = from + (to - from) * t;
+              return Point2(R * std::sin(angle), R - R * std::cos(angle));
+            };
+          };
+          if (b == 0 && !full)
             curves = {[&](double t) { return Point2(0.0, -H * t); },
                       [&](double t) { return Point2(W * t, -H); },
                       [&](double t) { return Point2(W, -H * (1.0 - t)); },
                       [&](double t) { return Point2(W * (1.0 - t), 0.0); }};
-          else
-            curves = {[&](double t) {
-                        // From the lowest point (exactly the origin).
-                        const double angle = 0.5 * M_PI * t;
-                        return Point2(R * std::sin(angle),
-                                      R - R * std::cos(angle));
-                      },
+          else if (b == 0)
+            curves = {[&](double t) { return Point2(-W, -H * t); },
+                      [&](double t) { return Point2(-W + 2.0 * W * t, -H); },
+                      [&](double t) { return Point2(W, -H * (1.0 - t)); },
+                      [&](double t) { return Point2(W * (1.0 - t), 0.0); },
+                      [&](double t) { return Point2(-W * t, 0.0); }};
+          else if (!full)
+            curves = {arc(0.0, 0.5 * M_PI),
                       [&](double t) { return Point2(R * (1.0 - t), R); },
                       [&](double t) { return Point2(0.0, R * (1.0 - t)); }};
+          else
+            curves = {arc(0.0, 0.5 * M_PI),
+                      [&](double t) { return Point2(R * (1.0 - 2.0 * t), R); },
+                      arc(-0.5 * M_PI, 0.0)};
           std::vector<Point2> points;
           for (const auto &curve : curves)
             for (const Point2 &p : sample_curve(curve, spacing))
@@ -139,42 +184,52 @@ namespace surfin
           // Rings around the first contact point, at least half a spacing
           // away from the boundary.
           const auto distance_to_boundary = [&](const Point2 &p) {
+            const double side =
+              full ? W - std::abs(p[0]) : std::min(p[0], W - p[0]);
             if (b == 0)
-              return std::min({p[0], -p[1], W - p[0], H + p[1]});
-            return std::min({p[0], R - p[1], R - (p - centre).norm()});
+              return std::min({side, -p[1], H + p[1]});
+            return std::min(
+              {full ? R : p[0], R - p[1], R - (p - centre).norm()});
           };
           const double r_max =
             b == 0 ? std::sqrt(W * W + H * H) : std::sqrt(2.0) * R;
+          const double span  = full ? M_PI : 0.5 * M_PI;
+          const double start = b == 0 ? -span : 0.0;
           for (double r = contact_spacing; r < r_max;
                r += spacing(Point2(r, 0.0)))
             {
               const double       h = spacing(Point2(r, 0.0));
-              const unsigned int n =
-                std::max(1.0, std::round(0.5 * M_PI * r / h));
+              const unsigned int n = std::max(1.0, std::round(span * r / h));
               for (unsigned int k = 0; k < n; ++k)
                 {
-                  const double angle =
-                    (b == 0 ? -0.5 * M_PI : 0.0) + 0.5 * M_PI * (k + 0.5) / n;
+                  const double angle = start + span * (k + 0.5) / n;
                   const Point2 p(r * std::cos(angle), r * std::sin(angle));
                   if (distance_to_boundary(p) >= 0.5 * h)
                     points.push_back(p);
                 }
             }
 
+          unsigned int middle_of_top = dealii::numbers::invalid_unsigned_int;
           for (const Point2 &p : points)
             {
               std::uint8_t tags = 0;
-              if (p[0] < tol)
+              if (!full && p[0] < tol)
                 tags |= left;
               if (b == 0 && p[1] < -H + tol)
                 tags |= bottom;
               if (b == 0 && p[0] > W - tol)
                 tags |= right;
               if (b == 1 && p[1] > R - tol)
-                tags |= top | (p[0] < tol ? monitor : 0);
+                tags |= top;
               const unsigned int i = cloud.add_point(p, tags);
               cloud.group[i]       = b;
+              if ((tags & top) &&
+                  (middle_of_top == dealii::numbers::invalid_unsigned_int ||
+                   std::abs(p[0]) < std::abs(cloud.X[middle_of_top][0])))
+                middle_of_top = i;
             }
+          if (b == 1)
+            cloud.boundary_tags[middle_of_top] |= monitor;
         }
     }
 
@@ -191,6 +246,14 @@ namespace surfin
         {
           result.fixed[1]       = true;
           result.final_value[1] = top_displacement;
+          result.ramp[1]        = {{0.0, normal_stage}};
+          if (full_model)
+            {
+              // Held in x while it moves down, then moved sideways.
+              result.fixed[0]       = true;
+              result.final_value[0] = tangential_displacement;
+              result.ramp[0]        = {{normal_stage, 1.0}};
+            }
         }
       return result;
     }

@@ -507,9 +507,16 @@ namespace surfin
                 // belong to it yet; only the structure counts then.
                 const double current =
                   state->solution.size() == n_dofs ? state->solution[dof] : 0.0;
+                const auto  &ramp = condition.ramp[c];
+                const double factor =
+                  ramp[1] > ramp[0]
+                    ? std::clamp((load_factor(time) - ramp[0]) /
+                                   (ramp[1] - ramp[0]),
+                                 0.0,
+                                 1.0)
+                    : (load_factor(time) >= ramp[1] ? 1.0 : 0.0);
                 const double missing =
-                  condition.final_value[c] * load_factor(time) - cloud.u[p][c] -
-                  current;
+                  condition.final_value[c] * factor - cloud.u[p][c] - current;
                 constraints.add_line(dof);
                 constraints.set_inhomogeneity(dof, missing);
                 gap = std::max(gap, std::abs(missing));

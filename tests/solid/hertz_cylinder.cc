@@ -8,12 +8,14 @@
 // contact forces on each body's surface; a and p0 come from a least-squares
 // fit of p^2 = p0^2 - (p0/a)^2 x^2 over |x| < 0.9 a. Asked: a and p0 within
 // 3 %, the profile within 5 % (relative L2 over |x| < 0.9 a), in FEM and in
-// PFEM mode; and the contact forces on the two bodies balance.
+// PFEM mode, and with the whole roller instead of the half model; and the
+// contact forces on the two bodies balance.
 #include "solid_test_tools.h"
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 namespace
 {
@@ -54,22 +56,28 @@ int
 main()
 {
   const double R = 50.0, E_star = 1.0 / (0.91 / 210000.0 + 0.91 / 70000.0);
-  for (const auto &[element, method] :
-       std::vector<std::pair<std::string, std::string>>{{"TRI3", "FEM"},
-                                                        {"TRI3", "PFEM"},
-                                                        {"P1P1", "FEM"}})
+  for (const auto &[element, method, full] :
+       std::vector<std::tuple<std::string, std::string, bool>>{
+         {"TRI3", "FEM", false},
+         {"TRI3", "PFEM", false},
+         {"P1P1", "FEM", false},
+         {"TRI3", "FEM", true}})
     {
+      // The full model (no symmetry line) with the load of the half one.
       const auto summary =
         test_tools::run_scene("hertz_cylinder",
                               {"discretisation/element=" + element,
                                "discretisation/method=" + method,
+                               std::string("cylinder on block/full model=") +
+                                 (full ? "true" : "false"),
                                "output/directory=results",
                                "output/vtu every=0"});
-      const double P  = -2.0 * summary.final_reaction_force;
+      const double P  = -(full ? 1.0 : 2.0) * summary.final_reaction_force;
       const double a  = std::sqrt(4.0 * P * R / (M_PI * E_star));
       const double p0 = 2.0 * P / (M_PI * a);
-      std::cout << element << " " << method << ": completed "
-                << yes_no(summary.completed) << ", load within 2 % of 35 kN: "
+      std::cout << element << " " << method << (full ? " full model" : "")
+                << ": completed " << yes_no(summary.completed)
+                << ", load within 2 % of 35 kN: "
                 << yes_no(std::abs(P - 35000.0) < 700.0) << std::endl;
 
       const auto nodes    = read_nodes("results/contact-nodes-00004.csv");
@@ -79,16 +87,19 @@ main()
       std::cout << "  contact forces on block and cylinder balance to 1e-6: "
                 << yes_no(std::abs(force[0] + force[1]) <= 1e-6 * P)
                 << ", and equal the load to 1e-6: "
-                << yes_no(std::abs(-2.0 * force[0] - P) <= 1e-6 * P)
+                << yes_no(std::abs(-(full ? 1.0 : 2.0) * force[0] - P) <=
+                          1e-6 * P)
                 << std::endl;
       for (const int body : {0, 1})
         {
           // Least squares of p^2 = A - B x^2 (the node on the symmetry line
-          // has half a share and no single normal: left out).
+          // has half a share and no single normal: left out, also from the
+          // full model).
           double                                 s[3][3] = {}, rhs[2] = {};
           std::vector<std::pair<double, double>> profile;
           for (const auto &node : nodes)
-            if (node.body == body && node.x > 1e-9 && node.x < 0.9 * a)
+            if (node.body == body && std::abs(node.x) > 1e-9 &&
+                std::abs(node.x) < 0.9 * a)
               {
                 const double x2 = node.x * node.x,
                              p2 = node.pressure * node.pressure;

@@ -129,7 +129,10 @@ namespace surfin
        * status @p status and friction coefficient @p mu, its derivative
        * @p d_residual_d_u (6 x 6) with respect to the displacements and
        * @p d_residual_d_sigma (6 x 3: sigma_xx, sigma_yy, sigma_xy) with
-       * respect to the bulk stress. Inactive: all zero.
+       * respect to the bulk stress. Inactive: all zero. In slip the
+       * sliding traction points along @p slip_direction (+1 or -1) if it is
+       * given, else along sign(lambda_T): a Newton iteration with a frozen
+       * active set keeps the direction, so that its problem is smooth.
        */
       void
       assemble(const std::array<dealii::Tensor<1, 2>, 3> &du,
@@ -138,7 +141,8 @@ namespace surfin
                const double                               mu,
                std::array<double, 6>                     &residual,
                dealii::FullMatrix<double>                &d_residual_d_u,
-               dealii::FullMatrix<double> &d_residual_d_sigma) const;
+               dealii::FullMatrix<double>                &d_residual_d_sigma,
+               const double slip_direction = 0.0) const;
 
     private:
       std::array<dealii::Point<2>, 3> X;

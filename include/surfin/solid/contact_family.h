@@ -148,9 +148,12 @@ namespace surfin
       remeshing::ContactMesh                     mesh;
       std::vector<contact::ContactDomainElement> elements;
       std::vector<contact::ContactStatus>        statuses;
-      std::vector<contact::ContactQuantities>    last_quantities;
-      bool                                       frozen  = false;
-      bool                                       changed = false;
+      /// The direction of the sliding traction, +1 or -1, fixed with the
+      /// status.
+      std::vector<double>                     slip_directions;
+      std::vector<contact::ContactQuantities> last_quantities;
+      bool                                    frozen  = false;
+      bool                                    changed = false;
     };
   } // namespace solid
 } // namespace surfin

@@ -16,11 +16,16 @@ namespace surfin
     /**
      * Dirichlet conditions of one point: component c is fixed where
      * fixed[c], with the total displacement final_value[c] * load factor.
+     * The load factor of component c rises linearly from 0 to 1 while the
+     * time runs through the fractions ramp[c] of the end time (staged
+     * loads: first the normal, then the tangential displacement).
      */
     struct PointCondition
     {
-      std::array<bool, 2>   fixed       = {{false, false}};
-      std::array<double, 2> final_value = {{0.0, 0.0}};
+      std::array<bool, 2>                  fixed       = {{false, false}};
+      std::array<double, 2>                final_value = {{0.0, 0.0}};
+      std::array<std::array<double, 2>, 2> ramp        = {
+               {{{0.0, 1.0}}, {{0.0, 1.0}}}};
 
       bool
       any() const
@@ -233,6 +238,9 @@ namespace surfin
      * bottom), the cylinder's top edge y = R moved in y by the top
      * displacement (tag top, linear ramp). Reported: the vertical reaction
      * of the top edge (half the load) and u_y of its point on x = 0.
+     * As a full model (for tangential loads, which are not symmetric) the
+     * block spans [-half width, half width], the cylinder is the half disk
+     * below y = R, and the top edge moves sideways after it moved down.
      */
     class CylinderOnBlock : public Scene
     {
@@ -265,6 +273,13 @@ namespace surfin
       double contact_spacing  = 0.25;
       double growth           = 0.03;
       double top_displacement = -1.55;
+      /// The whole roller (x from -half width to half width, no symmetry
+      /// line) with a tangential displacement of the top edge after the
+      /// normal one (the normal one ramps up over the first normal stage
+      /// fraction of the time, the tangential one over the rest).
+      bool   full_model              = false;
+      double tangential_displacement = 0.0;
+      double normal_stage            = 1.0;
     };
 
 
