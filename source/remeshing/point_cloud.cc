@@ -369,5 +369,29 @@ namespace surfin
         }
       return d_avg;
     }
+    unsigned int
+    n_connected_parts(const Mesh &mesh)
+    {
+      unsigned int n_points = 0;
+      for (const auto &cell : mesh.cells)
+        for (const unsigned int p : cell)
+          n_points = std::max(n_points, p + 1);
+      // Union-find over the points of the cells.
+      std::vector<unsigned int> root(n_points);
+      std::iota(root.begin(), root.end(), 0u);
+      const std::function<unsigned int(unsigned int)> find =
+        [&](unsigned int p) {
+          while (root[p] != p)
+            p = root[p] = root[root[p]];
+          return p;
+        };
+      for (const auto &cell : mesh.cells)
+        for (unsigned int k = 1; k < 3; ++k)
+          root[find(cell[k])] = find(cell[0]);
+      std::vector<bool> is_root(n_points, false);
+      for (const auto &cell : mesh.cells)
+        is_root[find(cell[0])] = true;
+      return std::count(is_root.begin(), is_root.end(), true);
+    }
   } // namespace remeshing
 } // namespace surfin

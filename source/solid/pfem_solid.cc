@@ -1196,13 +1196,24 @@ namespace surfin
             std::vector<std::array<unsigned int, 2>> constrained_edges =
               s.mesh.boundary_edges;
             std::vector<unsigned int> new_index;
+            // The smoothed plastic strain per point (4.3.1), for the
+            // insertion criterion and the material separation.
+            std::vector<double> strain =
+              parameters.point_adaptivity.enable ||
+                  parameters.material_separation.enable
+                ? nodal_plastic_strain()
+                : std::vector<double>();
             if (parameters.point_adaptivity.enable)
               {
-                auto result =
-                  remeshing::adapt_points(cloud,
-                                          s.mesh,
-                                          nodal_plastic_strain(),
-                                          parameters.point_adaptivity);
+                auto result = remeshing::adapt_points(
+                  cloud, s.mesh, strain, parameters.point_adaptivity);
+                // The new points' strain from their parents.
+                std::vector<double> adapted(cloud.size(), 0.0);
+                for (unsigned int p = 0; p < cloud.size(); ++p)
+                  for (unsigned int k = 0; k < result.parents[p].n_parents; ++k)
+                    adapted[p] += result.parents[p].weight[k] *
+                                  strain[result.parents[p].parent[k]];
+                strain                = std::move(adapted);
                 statistics.n_inserted = result.n_inserted();
                 statistics.n_removed  = result.n_removed();
                 constrained_edges     = std::move(result.boundary_edges);
@@ -1212,13 +1223,24 @@ namespace surfin
             remeshing::Mesh mesh;
             try
               {
+                // Material separation (4.3.3): alpha scaled down with the
+                // triangle's mean smoothed plastic strain.
+                std::function<double(const std::array<unsigned int, 3> &)>
+                  alpha_scale;
+                if (parameters.material_separation.enable)
+                  alpha_scale = [&](const std::array<unsigned int, 3> &cell) {
+                    return parameters.material_separation.alpha_factor(
+                      (strain[cell[0]] + strain[cell[1]] + strain[cell[2]]) /
+                      3.0);
+                  };
                 mesh = remeshing::generate_body_meshes(
                   cloud.X,
                   cloud.group,
                   constrained_edges,
                   parameters.alpha_shape,
                   cloud.d_avg,
-                  remeshing::MeshRegion::inside_constraints);
+                  remeshing::MeshRegion::inside_constraints,
+                  alpha_scale);
               }
             catch (const std::exception &error)
               {

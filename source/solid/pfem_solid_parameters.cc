@@ -178,6 +178,9 @@ namespace surfin
 
       prm.enter_subsection("remeshing");
       remeshing::AlphaShapeParameters::declare_parameters(prm);
+      prm.enter_subsection("material separation");
+      remeshing::MaterialSeparationParameters::declare_parameters(prm);
+      prm.leave_subsection();
       prm.leave_subsection();
 
       prm.enter_subsection("point adaptivity");
@@ -323,7 +326,14 @@ namespace surfin
 
       in_subsection(prm, "remeshing", [&]() {
         alpha_shape.parse_parameters(prm);
+        in_subsection(prm, "material separation", [&]() {
+          material_separation.parse_parameters(prm);
+        });
       });
+      require_parameter(!material_separation.enable || remesh,
+                        "remeshing/material separation/enable",
+                        "is true, but the material separates only where the "
+                        "mesh is regenerated (discretisation/method = PFEM)");
 
       in_subsection(prm, "point adaptivity", [&]() {
         point_adaptivity.parse_parameters(prm);

@@ -79,7 +79,8 @@ namespace surfin
         summary.completed              = state->time >= end - eps;
         summary.stop_reason            = stop_reason;
         summary.contact                = contact_statistics;
-        summary.steps_this_run         = steps_done;
+        summary.n_parts        = remeshing::n_connected_parts(state->mesh);
+        summary.steps_this_run = steps_done;
         summary.loop_wall_time =
           std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                         wall_start)
@@ -283,6 +284,7 @@ namespace surfin
           << "  \"final_reaction_force_x\": " << summary.final_reaction_force_x
           << ",\n"
           << "  \"final_monitor_uy\": " << summary.final_monitor_uy << ",\n"
+          << "  \"connected_parts\": " << summary.n_parts << ",\n"
           << "  \"steps\": " << summary.n_steps << ",\n"
           << "  \"rollbacks\": " << summary.n_rollbacks << ",\n"
           << "  \"newton_iterations\": " << summary.n_newton_iterations << ",\n"

@@ -47,6 +47,17 @@ namespace surfin
                           "4",
                           Patterns::Integer(1),
                           "Number of edges along y in the seed grid.");
+        prm.declare_entry("notch depth",
+                          "0",
+                          Patterns::Double(0),
+                          "Depth (mm) of a slot cut into the left edge at "
+                          "mid-height (0: none); the seed points inside it "
+                          "are left out.");
+        prm.declare_entry("notch height",
+                          "0",
+                          Patterns::Double(0),
+                          "Height (mm) of the slot; at least 3 seed "
+                          "spacings, so that the alpha shape opens it.");
         prm.declare_entry(
           "shift rows",
           "true",
@@ -102,6 +113,16 @@ namespace surfin
         shift_rows = prm.get_bool("shift rows");
         require_parameter(width > 0, "width", "must be > 0");
         require_parameter(height > 0, "height", "must be > 0");
+        notch_depth  = prm.get_double("notch depth");
+        notch_height = prm.get_double("notch height");
+        require_parameter(notch_depth < width,
+                          "notch depth",
+                          "must be smaller than the width");
+        require_parameter(notch_depth == 0 ||
+                            (notch_height >= 3 * width / columns &&
+                             notch_height < height),
+                          "notch height",
+                          "must lie in [3 seed spacings, height) for a notch");
       });
       in_subsection(prm, "boundary conditions", [&]() {
         for (unsigned int e = 0; e < 4; ++e)
@@ -141,6 +162,9 @@ namespace surfin
 
           for (const double x : xs)
             {
+              if (x < notch_depth - tol &&
+                  std::abs(y - 0.5 * height) < 0.5 * notch_height - tol)
+                continue;
               std::uint8_t tags = 0;
               if (x < tol)
                 tags |= left;

@@ -113,6 +113,20 @@ main()
             contact_blocks + "subsection contact\n  set enable = true\nend\n"
                              "subsection discretisation\n"
                              "  set element = TRI6\nend\n");
+  case_with("material separation with FEM",
+            "separation_fem.prm",
+            base + "subsection discretisation\n  set method = FEM\nend\n"
+                   "subsection remeshing\n  subsection material separation\n"
+                   "    set enable = true\n  end\nend\n");
+  case_with("separation breakpoints out of order",
+            "separation_order.prm",
+            base + "subsection remeshing\n  subsection material separation\n"
+                   "    set enable = true\n    set onset strain = 2\n"
+                   "    set failure strain = 1\n  end\nend\n");
+  case_with("notch too narrow for the alpha shape",
+            "notch.prm",
+            base + "subsection geometry\n  set notch depth = 0.5\n"
+                   "  set notch height = 0.1\nend\n");
   std::cout << "--- missing file" << std::endl;
   const int missing =
     test_tools::run_application({"no_such_file.prm"}, nullptr, false);

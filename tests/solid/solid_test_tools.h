@@ -25,12 +25,13 @@ namespace test_tools
            "/../../parameter_files/asperity_shearing/" + name + ".prm";
   }
 
-  /// Run a scene with overrides, progress output swallowed; the final
-  /// point cloud into @p final_cloud if given.
+  /// Run a scene with overrides, progress output swallowed (into @p log if
+  /// given); the final point cloud into @p final_cloud if given.
   inline surfin::solid::RunSummary
   run_scene(const std::string              &scene,
             const std::vector<std::string> &overrides,
-            surfin::remeshing::PointCloud  *final_cloud = nullptr)
+            surfin::remeshing::PointCloud  *final_cloud = nullptr,
+            std::string                    *log         = nullptr)
   {
     dealii::ParameterHandler prm;
     surfin::solid::PFEMSolid::declare_parameters(prm);
@@ -47,6 +48,8 @@ namespace test_tools
         surfin::solid::PFEMSolid solid(prm);
         const auto               summary = solid.run();
         std::cout.rdbuf(old_buffer);
+        if (log)
+          *log = swallowed.str();
         if (final_cloud)
           *final_cloud = solid.point_cloud();
         return summary;

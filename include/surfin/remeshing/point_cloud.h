@@ -137,6 +137,11 @@ namespace surfin
                           const std::vector<unsigned int> &new_index,
                           const Mesh                      &mesh);
 
+    /// The number of connected parts of @p mesh (cells joined by a common
+    /// point), e.g. of a body that separated.
+    unsigned int
+    n_connected_parts(const Mesh &mesh);
+
     /// Circumradius of the triangle (a, b, c); infinite if it is degenerate.
     double
     circumradius(const Point2 &a, const Point2 &b, const Point2 &c);

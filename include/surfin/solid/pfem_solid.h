@@ -13,6 +13,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <surfin/remeshing/alpha_shape_mesher.h>
+#include <surfin/remeshing/material_separation.h>
 #include <surfin/remeshing/point_adaptivity.h>
 #include <surfin/solid/contact_family.h>
 #include <surfin/solid/element_kernel.h>
@@ -61,9 +62,10 @@ namespace surfin
       unsigned int gmres_iterations      = 10;
       double       gmres_tolerance       = 1e-10;
       // Remeshing and transfer.
-      remeshing::AlphaShapeParameters      alpha_shape;
-      remeshing::PointAdaptivityParameters point_adaptivity;
-      transfer::TransferParameters         transfer;
+      remeshing::AlphaShapeParameters         alpha_shape;
+      remeshing::MaterialSeparationParameters material_separation;
+      remeshing::PointAdaptivityParameters    point_adaptivity;
+      transfer::TransferParameters            transfer;
       // Contact between the bodies.
       ContactParameters contact;
       // Output and restart.
@@ -100,6 +102,9 @@ namespace surfin
       /// "end time reached", "stop after steps", "time step below the
       /// minimum", or the signal that stopped the run ("SIGTERM").
       std::string stop_reason;
+      /// Connected parts of the final mesh (a body that separated counts
+      /// twice).
+      unsigned int n_parts = 0;
       /// The contact of the last step (contact runs only).
       ContactStatistics contact;
       /// Steps and wall time of the time loop of this invocation.

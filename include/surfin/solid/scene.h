@@ -86,6 +86,7 @@ namespace surfin
      * carries the load: a prescribed vertical displacement (an indenter, u_x
      * free) or a vertical dead-load traction t0 = P.N given as nodal forces
      * of the reference edges. The monitored point is the top-left corner.
+     * Optionally a slot (a notch) is cut into the left edge at mid-height.
      */
     class RectangleBlock : public Scene
     {
@@ -130,6 +131,10 @@ namespace surfin
       bool                               load_is_traction = false;
       double                             load_end_x       = 1.0;
       double                             load_value       = -0.2;
+      /// A slot cut into the left edge at mid-height (no points in
+      /// x < notch depth, |y - height / 2| < notch height / 2).
+      double notch_depth  = 0.0;
+      double notch_height = 0.0;
     };
 
 
