@@ -7,38 +7,6 @@
 // sum of the contact forces on it (its equilibrium), with and without friction.
 #include "solid_test_tools.h"
 
-#include <algorithm>
-#include <fstream>
-#include <sstream>
-
-namespace
-{
-  struct Node
-  {
-    double x, force_x, pressure, shear;
-    int    body;
-  };
-
-  std::vector<Node>
-  read_nodes(const std::string &file)
-  {
-    std::ifstream     in(file);
-    std::string       line;
-    std::vector<Node> nodes;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      {
-        std::replace(line.begin(), line.end(), ',', ' ');
-        std::istringstream row(line);
-        Node               node;
-        double             y, force_y;
-        row >> node.x >> y >> node.force_x >> force_y >> node.pressure >>
-          node.shear >> node.body;
-        nodes.push_back(node);
-      }
-    return nodes;
-  }
-} // namespace
 
 int
 main()
@@ -56,8 +24,9 @@ main()
                                "time/initial time step=0.1",
                                "output/directory=results",
                                "output/vtu every=0"});
-      const auto nodes    = read_nodes("results/contact-nodes-00010.csv");
-      double     x_min[2] = {1e30, 1e30}, x_max[2] = {-1e30, -1e30};
+      const auto nodes =
+        test_tools::read_contact_nodes("results/contact-nodes-00010.csv");
+      double x_min[2] = {1e30, 1e30}, x_max[2] = {-1e30, -1e30};
       for (const auto &node : nodes)
         {
           x_min[node.body] = std::min(x_min[node.body], node.x);

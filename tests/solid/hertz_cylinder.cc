@@ -12,39 +12,10 @@
 // contact forces on the two bodies balance.
 #include "solid_test_tools.h"
 
-#include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 
 namespace
 {
-  struct NodalPressure
-  {
-    double x, pressure, force_y;
-    int    body;
-  };
-
-  std::vector<NodalPressure>
-  read_nodes(const std::string &file)
-  {
-    std::ifstream              in(file);
-    std::string                line;
-    std::vector<NodalPressure> nodes;
-    std::getline(in, line);
-    while (std::getline(in, line))
-      {
-        std::replace(line.begin(), line.end(), ',', ' ');
-        std::istringstream row(line);
-        NodalPressure      node;
-        double             y, force_x, shear;
-        row >> node.x >> y >> force_x >> node.force_y >> node.pressure >>
-          shear >> node.body;
-        nodes.push_back(node);
-      }
-    return nodes;
-  }
-
   const char *
   yes_no(const bool condition)
   {
@@ -80,8 +51,9 @@ main()
                 << ", load within 2 % of 35 kN: "
                 << yes_no(std::abs(P - 35000.0) < 700.0) << std::endl;
 
-      const auto nodes    = read_nodes("results/contact-nodes-00004.csv");
-      double     force[2] = {0.0, 0.0};
+      const auto nodes =
+        test_tools::read_contact_nodes("results/contact-nodes-00004.csv");
+      double force[2] = {0.0, 0.0};
       for (const auto &node : nodes)
         force[node.body] += node.force_y;
       std::cout << "  contact forces on block and cylinder balance to 1e-6: "

@@ -8,6 +8,7 @@
 #include <surfin/base/application.h>
 #include <surfin/solid/pfem_solid.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -59,6 +60,33 @@ namespace test_tools
         std::cout.rdbuf(old_buffer);
         throw;
       }
+  }
+
+  /// One row of a contact-nodes-NNNNN.csv file.
+  struct ContactNode
+  {
+    double x, y, force_x, force_y, pressure, shear;
+    int    body;
+  };
+
+  /// The rows of the contact-nodes file @p file.
+  inline std::vector<ContactNode>
+  read_contact_nodes(const std::string &file)
+  {
+    std::ifstream            in(file);
+    std::string              line;
+    std::vector<ContactNode> nodes;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream row(line);
+        ContactNode        node;
+        row >> node.x >> node.y >> node.force_x >> node.force_y >>
+          node.pressure >> node.shear >> node.body;
+        nodes.push_back(node);
+      }
+    return nodes;
   }
 
   /**
