@@ -410,15 +410,18 @@ namespace surfin
           fe->system_to_component_index(k % dofs_per_cell).first < 2;
 
       make_constraints(state->time);
-      if (contact)
+      // The reused LU factors belong to another sparsity pattern when the
+      // contact couplings changed.
+      if (contact && contact->rebuild(cloud.X, state->mesh, cloud.group))
+        tangent_lu_valid = false;
+      if (vertex_dofs_only())
         {
-          // The reused LU factors belong to another sparsity pattern when
-          // the contact couplings changed.
-          if (contact->rebuild(cloud.X, state->mesh, cloud.group))
-            tangent_lu_valid = false;
-          auto coupled = cells;
-          for (const auto &triangle : contact->coupling_triangles())
-            coupled.push_back(triangle);
+          // Contact elements (never with TRI6) couple the points of their
+          // triangle and of their base cell.
+          std::vector<std::array<unsigned int, 3>> coupled = cells;
+          if (contact)
+            for (const auto &triangle : contact->coupling_triangles())
+              coupled.push_back(triangle);
           make_point_sparsity_pattern(coupled,
                                       point_dofs,
                                       n_components,
@@ -426,13 +429,6 @@ namespace surfin
                                       constraints,
                                       sparsity_pattern);
         }
-      else if (vertex_dofs_only())
-        make_point_sparsity_pattern(cells,
-                                    point_dofs,
-                                    n_components,
-                                    n_dofs,
-                                    constraints,
-                                    sparsity_pattern);
       else
         {
           DynamicSparsityPattern dsp(n_dofs);
