@@ -295,7 +295,7 @@ namespace surfin
 
 
     void
-    PFEMSolid::setup_system()
+    PFEMSolid::setup_system(const bool contact_mesh_current)
     {
       using namespace dealii;
       const auto        &cloud               = state->cloud;
@@ -412,7 +412,8 @@ namespace surfin
       make_constraints(state->time);
       // The reused LU factors belong to another sparsity pattern when the
       // contact couplings changed.
-      if (contact && contact->rebuild(cloud.X, state->mesh, cloud.group))
+      if (contact && !contact_mesh_current &&
+          contact->rebuild(cloud.X, state->mesh, cloud.group))
         tangent_lu_valid = false;
       if (vertex_dofs_only())
         {
@@ -1267,13 +1268,20 @@ namespace surfin
                   remeshed_since_factorisation[p] = true;
           }
         // The contact mesh follows the bodies in every step; new couplings
-        // need a new sparsity pattern.
-        if (same_cells && contact)
-          same_cells = !contact->rebuild(cloud.X, s.mesh, cloud.group);
+        // need a new sparsity pattern (and the reused LU factors are those
+        // of another one).
+        bool contact_mesh_current = false;
+        if (same_cells && contact &&
+            contact->rebuild(cloud.X, s.mesh, cloud.group))
+          {
+            same_cells           = false;
+            contact_mesh_current = true;
+            tangent_lu_valid     = false;
+          }
         if (same_cells)
           move_vertices();
         else
-          setup_system();
+          setup_system(contact_mesh_current);
       }
 
       {

@@ -6,6 +6,8 @@
 // Neo-Hooke body compressed by 5 % with nu = 0, against the closed form).
 #include <surfin/solid/element_kernel.h>
 
+#include "tangent_test_material.h"
+
 #include <cmath>
 #include <iostream>
 
@@ -18,21 +20,9 @@ namespace
   make_kernel(const ElementType type, const bool plastic)
   {
     ElementSettings settings;
-    settings.type = type;
-    surfin::materials::SolidMaterialParameters material;
-    material.moduli.bulk_modulus  = 501.0;
-    material.moduli.shear_modulus = 3.2296;
-    if (plastic)
-      {
-        material.model = "J2 plasticity";
-        material.hardening.type =
-          surfin::materials::HardeningLaw::Type::saturation_linear;
-        material.hardening.initial_yield_stress = 0.02;
-        material.hardening.saturation_stress    = 0.04;
-        material.hardening.saturation_rate      = 10.0;
-        material.hardening.hardening_modulus    = 0.1;
-      }
-    settings.material = surfin::materials::SolidMaterial(material);
+    settings.type       = type;
+    const auto material = test_tools::tangent_test_material(plastic);
+    settings.material   = surfin::materials::SolidMaterial(material);
     return ElementKernel(settings);
   }
 

@@ -285,9 +285,11 @@ namespace surfin
       /// Whether all unknowns live at the points (TRI3, P1P1).
       bool
       vertex_dofs_only() const;
-      /// Dofs, constraints structure and matrix of the mesh in state.
+      /// Dofs, constraints structure and matrix of the mesh in state; the
+      /// contact mesh too unless @p contact_mesh_current (remesh() made it
+      /// for this mesh already).
       void
-      setup_system();
+      setup_system(const bool contact_mesh_current = false);
       /// Triangulation and dof_handler of the mesh in state, unless current;
       /// unknowns at points are numbered as in point_dofs.
       void
