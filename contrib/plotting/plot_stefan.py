@@ -2,9 +2,10 @@
 """Chart the Stefan-problem test (tests/thermal/stefan_problem): the error of
 the melting front at 100 s against the melt range Delta theta of the tanh melt
 fraction (5.10), for both time discretisations of the melt rate. Reads the
-test's output table and writes doc/benchmarks/stefan_melt_range.png.
+table the test writes (melt_range_table.txt in its run folder under build/)
+and writes doc/benchmarks/stefan_melt_range.png.
 
-Usage: /usr/bin/python3 contrib/plotting/plot_stefan.py [TEST_OUTPUT [PNG]]
+Usage: /usr/bin/python3 contrib/plotting/plot_stefan.py [TABLE [PNG]]
 """
 import os
 import sys
@@ -49,6 +50,7 @@ def main(source, target):
 
 if __name__ == "__main__":
     root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    source = sys.argv[1] if len(sys.argv) > 1 else os.path.join(root, "tests/thermal/stefan_problem.output")
+    source = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+        root, "build/tests/thermal/stefan_problem.release/melt_range_table.txt")
     target = sys.argv[2] if len(sys.argv) > 2 else os.path.join(root, "doc/benchmarks/stefan_melt_range.png")
     main(source, target)

@@ -14,6 +14,7 @@
 #include <deal.II/base/multithread_info.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -54,11 +55,16 @@ main()
 
   auto         c   = run("p1p1", "", log);
   const double q_0 = (c["stream_mass"][0] + c["connection_mass"][0]) / rho;
+  // The front against the similarity solution, for doc/ded_deposition.md.
+  // The numbers move by a few 0.1 % from machine to machine (the remeshing
+  // of the slumping rectangle follows round-off), so the test output states
+  // the bounds and the table goes to front_table.txt.
+  std::ofstream table("front_table.txt");
   std::cout << "P1P1, seed 0.05 mm: initial area q_0 = " << std::setprecision(4)
-            << q_0 << " mm^2 (0.5 of the rectangle)" << std::endl
-            << "   t (ms)    x_N (mm)  q (mm^2)  Huppert(q)  error  "
-               "Huppert(q_0)  error"
-            << std::endl;
+            << q_0 << " mm^2 (0.5 of the rectangle)" << std::endl;
+  table << "   t (ms)    x_N (mm)  q (mm^2)  Huppert(q)  error  "
+           "Huppert(q_0)  error"
+        << std::endl;
   double worst = 0.0, worst_initial = 0.0;
   for (std::size_t i = 0; i < c["time"].size(); ++i)
     {
@@ -72,18 +78,19 @@ main()
       worst                = std::max(worst, std::abs(error));
       worst_initial        = std::max(worst_initial, std::abs(initial));
       if (std::fmod(t, 5e6) == 0.0)
-        std::cout << std::scientific << std::setprecision(2) << t << std::fixed
-                  << std::setprecision(3) << std::setw(10) << x << std::setw(10)
-                  << q << std::setw(12) << front(q, t) << std::setw(7)
-                  << std::setprecision(1) << 100.0 * error << "%"
-                  << std::setprecision(3) << std::setw(13) << front(q_0, t)
-                  << std::setw(7) << std::setprecision(1) << 100.0 * initial
-                  << "%" << std::defaultfloat << std::endl;
+        table << std::scientific << std::setprecision(2) << t << std::fixed
+              << std::setprecision(3) << std::setw(10) << x << std::setw(10)
+              << q << std::setw(12) << front(q, t) << std::setw(7)
+              << std::setprecision(1) << 100.0 * error << "%"
+              << std::setprecision(3) << std::setw(13) << front(q_0, t)
+              << std::setw(7) << std::setprecision(1) << 100.0 * initial << "%"
+              << std::defaultfloat << std::endl;
     }
   std::cout << "front within 5 % of Huppert(q(t)) at every step from 2e6 ms: "
             << (worst < 0.05 ? "yes" : "NO") << std::endl
-            << "largest error against Huppert(q_0): " << std::setprecision(2)
-            << 100.0 * worst_initial << " %" << std::endl;
+            << "within 10 % of Huppert(q_0) (the area the connection zone "
+               "adds is left out): "
+            << (worst_initial < 0.10 ? "yes" : "NO") << std::endl;
 
   // TRI3 on the same scene.
   auto tri3 =
@@ -91,8 +98,8 @@ main()
   const double t_end = tri3["time"].back(),
                x_end = tri3["bead_half_width"].back();
   std::cout << "TRI3: front at t = " << std::scientific << std::setprecision(1)
-            << t_end << " ms at " << std::fixed << std::setprecision(2) << x_end
-            << " mm, Huppert(q_0) " << front(q_0, t_end)
+            << t_end << " ms, Huppert(q_0) " << std::fixed
+            << std::setprecision(2) << front(q_0, t_end)
             << " mm: locked (more than 40 % behind): "
             << (x_end < 0.6 * front(q_0, t_end) ? "yes" : "NO") << std::endl;
 }

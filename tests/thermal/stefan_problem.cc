@@ -11,9 +11,10 @@
 // (Carslaw & Jaeger, Conduction of Heat in Solids, 2nd ed., 11.2; lambda =
 // 0.388150542, s = 20.28 mm at 100 s). The simulated front is where zeta =
 // 1/2 (theta = theta_mlt). The test requires the front within 3 % of s for
-// Delta theta = 10 K with the default melt rate, and prints the error for
-// a range of Delta theta and both discretisations of the melt rate
-// (contrib/plotting/plot_stefan.py charts this table).
+// Delta theta = 10 K with the default melt rate, and for a range of Delta
+// theta and both discretisations of the melt rate within 3 % too; the
+// errors go to melt_range_table.txt (contrib/plotting/plot_stefan.py charts
+// it).
 #include <deal.II/base/multithread_info.h>
 #include <deal.II/grid/grid_generator.h>
 
@@ -21,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 
@@ -127,28 +129,38 @@ main()
             << ", front at 100 s = " << std::setprecision(5) << s << " mm"
             << std::endl;
 
-  std::cout << "melt range (K), front (mm) and error (%) with the melt rate "
-               "as difference quotient | as tangent (Algorithm 3)"
-            << std::endl;
+  // The table for contrib/plotting/plot_stefan.py. Its narrowest melt
+  // ranges are sensitive to rounding (2 K with the tangent rate: 2.2 % on
+  // one machine, 2.3 % on another, with other BLAS kernels), so the test
+  // output states bounds and the numbers go to this file.
+  std::ofstream table("melt_range_table.txt");
+  table << "melt range (K), front (mm) and error (%) with the melt rate "
+           "as difference quotient | as tangent (Algorithm 3)"
+        << std::endl;
   double error_at_10K = 1.0;
   for (const double range : {2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
     {
-      std::cout << std::setw(5) << range;
+      table << std::setw(5) << range;
+      bool within = true;
       for (const auto rate :
            {PhaseMixtureParameters::TransformationRate::difference_quotient,
             PhaseMixtureParameters::TransformationRate::tangent})
         {
           const double front = simulated_front(range, rate);
           const double error = (front - s) / s;
-          std::cout << " | " << std::fixed << std::setprecision(3) << front
-                    << std::setprecision(2) << std::setw(7) << 100.0 * error
-                    << std::defaultfloat;
+          table << " | " << std::fixed << std::setprecision(3) << front
+                << std::setprecision(2) << std::setw(7) << 100.0 * error
+                << std::defaultfloat;
+          within = within && std::abs(error) < 0.03;
           if (range == 10.0 &&
               rate ==
                 PhaseMixtureParameters::TransformationRate::difference_quotient)
             error_at_10K = error;
         }
-      std::cout << std::endl;
+      table << std::endl;
+      std::cout << "melt range " << range
+                << " K: front within 3 % with both melt rates: "
+                << (within ? "yes" : "no") << std::endl;
     }
   std::cout << "front within 3 % for Delta theta = 10 K: "
             << (std::abs(error_at_10K) < 0.03 ? "yes" : "NO") << std::endl;
