@@ -34,6 +34,9 @@ def parameter(folder, path, default):
 
 def main(folders):
     cook = parameter(folders[0], ["scene", "type"], "") == "Cook's membrane"
+    # The asperity scene: the horizontal reaction of the upper body against
+    # the top displacement (figure 4.28).
+    asperity = parameter(folders[0], ["scene", "type"], "") == "asperity pair"
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
     for folder in folders:
         data = read(folder)
@@ -44,6 +47,9 @@ def main(folders):
         if cook:
             total = float(parameter(folder, ["Cook's membrane", "total load"], "1"))
             axes[1].plot(data["monitor_uy"], [total * f for f in data["load_factor"]], label=label)
+        elif asperity:
+            top = float(parameter(folder, ["asperity pair", "top displacement"], "1"))
+            axes[1].plot([top * f for f in data["load_factor"]], data["reaction_force_x"], label=label)
         else:
             axes[1].plot(data["time"], data["monitor_uy"], label=label)
         axes[2].plot(data["step"], data["newton_iterations"], ".", label=label)
@@ -52,6 +58,10 @@ def main(folders):
         axes[0].set_ylabel("-F_y on the clamped edge [N/mm]")
         axes[1].set_xlabel("u_y of the tip (48, 60) [mm]")
         axes[1].set_ylabel("load on the right edge [N/mm]")
+    elif asperity:
+        axes[0].set_ylabel("-F_y on the top edge [N/mm]")
+        axes[1].set_xlabel("displacement of the top edge u_pre [mm]")
+        axes[1].set_ylabel("horizontal reaction F_x of the upper body [N/mm]")
     else:
         axes[0].set_ylabel("-F_y on the loaded edge [N/mm]")
         axes[1].set_xlabel("time")

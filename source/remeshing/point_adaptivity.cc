@@ -316,7 +316,8 @@ namespace surfin
     adapt_points(PointCloud                      &cloud,
                  const Mesh                      &mesh,
                  const std::vector<double>       &nodal_plastic_strain,
-                 const PointAdaptivityParameters &parameters)
+                 const PointAdaptivityParameters &parameters,
+                 const std::vector<std::array<unsigned int, 2>> &periodic_pairs)
     {
       const unsigned int n_old = cloud.size();
       const auto        &X     = cloud.X;
@@ -389,8 +390,17 @@ namespace surfin
       const auto is_boundary_point = [&](const unsigned int p) {
         return n_boundary_edges[p] > 0;
       };
+      // The periodic image of a point of a side edge.
+      std::unordered_map<unsigned int, unsigned int> image;
+      for (const auto &[left, right] : periodic_pairs)
+        {
+          image[left]  = right;
+          image[right] = left;
+        }
       // Protected points are never removed (see the header).
       const auto is_protected = [&](const unsigned int p) {
+        if (image.count(p))
+          return true;
         if (!is_boundary_point(p))
           return tags[p] != 0;
         return !(n_boundary_edges[p] == 2 && tags_in[p] == tags[p] &&
@@ -491,6 +501,27 @@ namespace surfin
                 {
                   ++result.n_insertions_skipped_short_edge;
                   continue;
+                }
+              const auto image_a = image.find(a), image_b = image.find(b);
+              if (image_a != image.end() && image_b != image.end())
+                {
+                  // A periodic side edge: split its image too. The image
+                  // runs the other way round its body's boundary.
+                  const unsigned int a_image = image_a->second,
+                                     b_image = image_b->second;
+                  if (!is_boundary_edge.count(edge_key(b_image, a_image)) ||
+                      split_point.count(edge_key(a, b)) ||
+                      split_point.count(edge_key(b_image, a_image)))
+                    {
+                      ++result.n_insertions_skipped_periodic;
+                      continue;
+                    }
+                  split_point[edge_key(b_image, a_image)] =
+                    add_point(PointOrigin::boundary_edge_midpoint,
+                              {b_image, a_image},
+                              tags[a_image] & tags[b_image],
+                              Vector2());
+                  ++result.n_inserted_on_boundary;
                 }
               split_point[edge_key(a, b)] =
                 add_point(PointOrigin::boundary_edge_midpoint,

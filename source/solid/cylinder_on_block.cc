@@ -1,4 +1,5 @@
 #include <surfin/base/input_error.h>
+#include <surfin/solid/curve_seeding.h>
 #include <surfin/solid/scene.h>
 
 #include <cmath>
@@ -8,43 +9,7 @@ namespace surfin
 {
   namespace solid
   {
-    namespace
-    {
-      using remeshing::Point2;
-
-      /**
-       * Points on the curve @p curve (parameter 0 ... 1) with the local
-       * spacing @p spacing: from the start, without the end point (the start
-       * of the next curve); the count is the rounded integral of ds / h.
-       */
-      std::vector<Point2>
-      sample_curve(const std::function<Point2(double)>         &curve,
-                   const std::function<double(const Point2 &)> &spacing)
-      {
-        constexpr unsigned int fine = 4000;
-        std::vector<double>    count(fine + 1, 0.0);
-        for (unsigned int i = 0; i < fine; ++i)
-          {
-            const Point2 a = curve(double(i) / fine),
-                         b = curve(double(i + 1) / fine);
-            count[i + 1] =
-              count[i] + (b - a).norm() / spacing(a + 0.5 * (b - a));
-          }
-        const unsigned int  n = std::max(1.0, std::round(count[fine]));
-        std::vector<Point2> points;
-        unsigned int        i = 0;
-        for (unsigned int k = 0; k < n; ++k)
-          {
-            const double target = count[fine] * k / n;
-            while (count[i + 1] < target)
-              ++i;
-            const double t =
-              (target - count[i]) / std::max(count[i + 1] - count[i], 1e-300);
-            points.push_back(curve((i + t) / fine));
-          }
-        return points;
-      }
-    } // namespace
+    using remeshing::Point2;
 
 
     void

@@ -9,6 +9,7 @@
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
 #include <surfin/remeshing/contact_mesh.h>
+#include <surfin/remeshing/periodic_sides.h>
 #include <surfin/solid/inexact_newton.h>
 #include <surfin/solid/pfem_solid.h>
 #include <surfin/solid/point_sparsity.h>
@@ -87,6 +88,17 @@ namespace surfin
               }
           }
       }
+
+      /// The tolerance of periodic images: 1e-9 of the cloud's extent (the
+      /// tied displacements keep them equal up to rounding).
+      double
+      periodic_tolerance(const remeshing::PointCloud &cloud)
+      {
+        double extent = 0.0;
+        for (const auto &x : cloud.X)
+          extent = std::max({extent, std::abs(x[0]), std::abs(x[1])});
+        return 1e-9 * extent;
+      }
     } // namespace
 
 
@@ -161,6 +173,21 @@ namespace surfin
           remeshing::PointCloud cloud;
           scene->create_points(cloud);
           initial_mesh(cloud);
+          if (scene->periodic_sides())
+            try
+              {
+                remeshing::periodic_pairs(cloud,
+                                          Scene::left,
+                                          Scene::right,
+                                          periodic_tolerance(cloud));
+              }
+            catch (const remeshing::PeriodicPairingError &error)
+              {
+                throw InputError("scene",
+                                 std::string("has periodic side "
+                                             "edges, but ") +
+                                   error.what());
+              }
         }
       if (parameters.resume)
         require_parameter(std::filesystem::exists(parameters.output_directory +
@@ -359,6 +386,21 @@ namespace surfin
       if (!vertex_dofs_only() || point_dofs != previous_point_dofs)
         tangent_lu_valid = false;
 
+      periodic_pairs.clear();
+      if (scene->periodic_sides())
+        try
+          {
+            periodic_pairs = remeshing::periodic_pairs(
+              cloud, Scene::left, Scene::right, periodic_tolerance(cloud));
+          }
+        catch (const remeshing::PeriodicPairingError &error)
+          {
+            // The remesh lost a point of a side edge (the alpha shape left
+            // it out): a smaller step may keep it.
+            throw StepFailure(std::string("periodic sides lost: ") +
+                              error.what());
+          }
+
       monitor_point = numbers::invalid_unsigned_int;
       reaction_points.clear();
       for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -386,9 +428,13 @@ namespace surfin
                   continue;
                 const unsigned int a = face->vertex_index(0),
                                    b = face->vertex_index(1);
-                auto prescribed      = [&](const unsigned int p) {
+                // Periodic side edges are straight: their images must be.
+                auto prescribed = [&](const unsigned int p) {
                   return scene->condition(cloud.boundary_tags[p]).any() ||
-                         cloud.reference_nodal_force[p].norm_square() > 0;
+                         cloud.reference_nodal_force[p].norm_square() > 0 ||
+                         (scene->periodic_sides() &&
+                          (cloud.boundary_tags[p] &
+                           (Scene::left | Scene::right)));
                 };
                 if (!prescribed(a) || !prescribed(b))
                   continue;
@@ -519,6 +565,17 @@ namespace surfin
                 gap = std::max(gap, std::abs(missing));
               }
         }
+      // Periodic sides: the unknowns of a right point follow its image on
+      // the left, unless prescribed.
+      for (const auto &[left, right] : periodic_pairs)
+        for (unsigned int c = 0; c < fe->n_components(); ++c)
+          if (!constraints.is_constrained(point_dofs[right][c]))
+            {
+              constraints.add_line(point_dofs[right][c]);
+              constraints.add_entry(point_dofs[right][c],
+                                    point_dofs[left][c],
+                                    1.0);
+            }
       for (const auto &[mid, a, b] : midpoint_constraints)
         if (!constraints.is_constrained(mid))
           {
@@ -1202,8 +1259,12 @@ namespace surfin
                 : std::vector<double>();
             if (parameters.point_adaptivity.enable)
               {
-                auto result = remeshing::adapt_points(
-                  cloud, s.mesh, strain, parameters.point_adaptivity);
+                auto result =
+                  remeshing::adapt_points(cloud,
+                                          s.mesh,
+                                          strain,
+                                          parameters.point_adaptivity,
+                                          periodic_pairs);
                 // The new points' strain from their parents.
                 std::vector<double> adapted(cloud.size(), 0.0);
                 for (unsigned int p = 0; p < cloud.size(); ++p)
@@ -1224,11 +1285,27 @@ namespace surfin
                 // triangle's mean smoothed plastic strain.
                 std::function<double(const std::array<unsigned int, 3> &)>
                   alpha_scale;
+                // A triangle that passes the plain test but not the reduced
+                // one is material that separates (a crack).
                 if (parameters.material_separation.enable)
                   alpha_scale = [&](const std::array<unsigned int, 3> &cell) {
-                    return parameters.material_separation.alpha_factor(
-                      (strain[cell[0]] + strain[cell[1]] + strain[cell[2]]) /
-                      3.0);
+                    const double factor =
+                      parameters.material_separation.alpha_factor(
+                        (strain[cell[0]] + strain[cell[1]] + strain[cell[2]]) /
+                        3.0);
+                    if (factor < 1.0 &&
+                        remeshing::passes_alpha_test(cloud.X,
+                                                     cell,
+                                                     parameters.alpha_shape,
+                                                     cloud.d_avg,
+                                                     1.0) &&
+                        !remeshing::passes_alpha_test(cloud.X,
+                                                      cell,
+                                                      parameters.alpha_shape,
+                                                      cloud.d_avg,
+                                                      factor))
+                      ++statistics.n_separated_cells;
+                    return factor;
                   };
                 mesh = remeshing::generate_body_meshes(
                   cloud.X,

@@ -99,6 +99,14 @@ namespace surfin
                           Patterns::Double(),
                           "The run stops when a failed step would need a "
                           "smaller dt. Must be > 0.");
+        prm.declare_entry(
+          "growth after easy steps",
+          "0",
+          Patterns::Integer(0),
+          "Double dt (up to the output interval) after this many steps in a "
+          "row with fewer than 6 Newton iterations, so that a run recovers "
+          "from a phase of small steps between outputs; 0: dt grows only at "
+          "output times (with fewer than 6 iterations there).");
         prm.declare_entry("stop after steps",
                           "0",
                           Patterns::Integer(0),
@@ -292,11 +300,12 @@ namespace surfin
       });
 
       in_subsection(prm, "time", [&]() {
-        end_time          = prm.get_double("end time");
-        output_interval   = prm.get_double("output interval");
-        initial_time_step = prm.get_double("initial time step");
-        minimum_time_step = prm.get_double("minimum time step");
-        stop_after_steps  = prm.get_integer("stop after steps");
+        end_time                = prm.get_double("end time");
+        output_interval         = prm.get_double("output interval");
+        initial_time_step       = prm.get_double("initial time step");
+        minimum_time_step       = prm.get_double("minimum time step");
+        stop_after_steps        = prm.get_integer("stop after steps");
+        growth_after_easy_steps = prm.get_integer("growth after easy steps");
         require_parameter(end_time > 0, "end time", "must be > 0");
         require_parameter(output_interval > 0 && output_interval <= end_time,
                           "output interval",

@@ -3,6 +3,7 @@
 #include <surfin/base/interrupt.h>
 #include <surfin/solid/pfem_solid.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,8 +28,18 @@ namespace surfin
 
       // Bumped whenever the layout of the state changes (0002: plastic
       // history per quadrature point; 0003: the solver history after the
-      // state; 0004: the points' temperature; 0005: the horizontal reaction).
-      constexpr std::uint64_t restart_magic = 0x73757266696e0005ull;
+      // state; 0004: the points' temperature; 0005: the horizontal reaction;
+      // 0006: the events).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0006ull;
+
+      /// The number of bodies (distinct groups) of @p cloud.
+      unsigned int
+      n_bodies(const remeshing::PointCloud &cloud)
+      {
+        std::vector<unsigned int> groups(cloud.group);
+        std::sort(groups.begin(), groups.end());
+        return std::unique(groups.begin(), groups.end()) - groups.begin();
+      }
     } // namespace
 
 
@@ -79,6 +90,8 @@ namespace surfin
         summary.completed              = state->time >= end - eps;
         summary.stop_reason            = stop_reason;
         summary.contact                = contact_statistics;
+        summary.event_steps            = state->event_steps;
+        summary.event_times            = state->event_times;
         summary.n_parts        = remeshing::n_connected_parts(state->mesh);
         summary.steps_this_run = steps_done;
         summary.loop_wall_time =
@@ -140,9 +153,22 @@ namespace surfin
               s.time   = target;
               s.step += 1;
               s.n_newton += iterations;
-              s.reaction_force   = reaction;
-              s.reaction_force_x = reaction_x;
-              s.monitor_uy       = monitor;
+              s.reaction_force                   = reaction;
+              s.reaction_force_x                 = reaction_x;
+              s.monitor_uy                       = monitor;
+              const std::array<bool, 3> happened = {
+                {contact && contact_statistics.n_active > 0,
+                 remeshed.n_separated_cells > 0,
+                 remeshing::n_connected_parts(s.mesh) > n_bodies(s.cloud)}};
+              for (unsigned int e = 0; e < 3; ++e)
+                if (happened[e] && s.event_steps[e] == 0)
+                  {
+                    s.event_steps[e] = s.step;
+                    s.event_times[e] = s.time;
+                    std::cout << std::defaultfloat << std::setprecision(8)
+                              << RunSummary::event_names[e] << " at step "
+                              << s.step << ", t = " << s.time << std::endl;
+                  }
               std::ostringstream row;
               row << std::setprecision(12) << s.step << ',' << s.time << ','
                   << load_factor(s.time) << ',' << reaction << ',' << monitor
@@ -154,6 +180,14 @@ namespace surfin
               s.csv_rows += row.str();
               std::ofstream(csv_file, std::ios::app) << row.str();
 
+              s.n_easy_steps = iterations < 6 ? s.n_easy_steps + 1 : 0;
+              if (parameters.growth_after_easy_steps > 0 &&
+                  s.n_easy_steps >= parameters.growth_after_easy_steps &&
+                  s.dt < parameters.output_interval)
+                {
+                  s.dt = std::min(2.0 * s.dt, parameters.output_interval);
+                  s.n_easy_steps = 0;
+                }
               const bool at_output =
                 std::abs(s.time - s.next_output_time) <= eps;
               if (at_output)
@@ -213,8 +247,9 @@ namespace surfin
             }
           catch (const StepFailure &failure)
             {
-              *state    = good;
-              state->dt = dt / 2.0;
+              *state              = good;
+              state->dt           = dt / 2.0;
+              state->n_easy_steps = 0;
               ++state->n_rollbacks;
               good = *state;
               setup_system();
@@ -301,6 +336,18 @@ namespace surfin
           << ", \"solve_lu_factorisation\": "
           << time_of("solve: LU factorisation")
           << ", \"output\": " << time_of("output") << "}";
+      out << ",\n  \"events\": {";
+      for (unsigned int e = 0; e < 3; ++e)
+        {
+          out << (e > 0 ? ", " : "") << '"' << RunSummary::event_names[e]
+              << "\": ";
+          if (summary.event_steps[e] == 0)
+            out << "null";
+          else
+            out << "{\"step\": " << summary.event_steps[e]
+                << ", \"time\": " << summary.event_times[e] << "}";
+        }
+      out << "}";
       if (contact)
         out << ",\n  \"contact\": {\"elements\": " << summary.contact.n_elements
             << ", \"active\": " << summary.contact.n_active
@@ -325,9 +372,12 @@ namespace surfin
         field(s.output_index);
         field(s.n_rollbacks);
         field(s.n_newton);
+        field(s.n_easy_steps);
         field(s.reaction_force);
         field(s.reaction_force_x);
         field(s.monitor_uy);
+        field(s.event_steps);
+        field(s.event_times);
         field(s.cloud.X);
         field(s.cloud.u);
         field(s.cloud.velocity);

@@ -1,6 +1,8 @@
 #include <surfin/base/key_groups.h>
 #include <surfin/solid/point_sparsity.h>
 
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -20,10 +22,25 @@ namespace surfin
       dealii::SparsityPattern                        &pattern)
     {
       using dealii::types::global_dof_index;
-      for (const auto &line : constraints.get_lines())
-        if (!line.entries.empty())
-          throw std::invalid_argument(
-            "make_point_sparsity_pattern: a constraint couples unknowns");
+      // Constraints that couple unknowns (periodic sides) add the couplings
+      // of the unknowns they depend on: deal.II's general path.
+      if (std::any_of(constraints.get_lines().begin(),
+                      constraints.get_lines().end(),
+                      [](const auto &line) { return !line.entries.empty(); }))
+        {
+          dealii::DynamicSparsityPattern dsp(n_dofs);
+          std::vector<global_dof_index>  dofs;
+          for (const auto &cell : cells)
+            {
+              dofs.clear();
+              for (const unsigned int p : cell)
+                for (unsigned int c = 0; c < n_components; ++c)
+                  dofs.push_back(point_dofs[p][c]);
+              constraints.add_entries_local_to_global(dofs, dsp, false);
+            }
+          pattern.copy_from(dsp);
+          return;
+        }
 
       // The points each point shares a cell with, itself included (with
       // repetitions).

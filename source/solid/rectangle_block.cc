@@ -82,10 +82,18 @@ namespace surfin
         prm.declare_entry(
           "load type",
           "displacement",
-          Patterns::Selection("displacement|traction"),
+          Patterns::Selection("displacement|traction|shear displacement"),
           "Load on the top edge for 0 <= x <= load end: 'displacement' "
           "prescribes u_y (a frictionless indenter, u_x free), 'traction' "
-          "applies a vertical dead load t0 = P.N per reference length.");
+          "applies a vertical dead load t0 = P.N per reference length, "
+          "'shear displacement' prescribes u_x with u_y = 0 (simple shear).");
+        prm.declare_entry(
+          "periodic sides",
+          "false",
+          Patterns::Bool(),
+          "Tie the displacements of the left and right edges' points at equal "
+          "height (periodic images, as the side edges of figure 4.27); the "
+          "left and right entries should then fix nothing.");
         prm.declare_entry("load end",
                           "1",
                           Patterns::Double(),
@@ -128,6 +136,8 @@ namespace surfin
         for (unsigned int e = 0; e < 4; ++e)
           edge_fixed[e] = parse_components(prm.get(edge_names[e]));
         load_is_traction = prm.get("load type") == "traction";
+        load_is_shear    = prm.get("load type") == "shear displacement";
+        periodic         = prm.get_bool("periodic sides");
         load_end_x       = prm.get_double("load end");
         load_value       = prm.get_double("load value");
         require_parameter(load_end_x > 0 && load_end_x <= width,
@@ -219,8 +229,14 @@ namespace surfin
             result.fixed[c] = result.fixed[c] || edge_fixed[e][c];
       if (!load_is_traction && (tags & loaded))
         {
-          result.fixed[1]       = true;
-          result.final_value[1] = load_value;
+          result.fixed[1] = true;
+          if (load_is_shear)
+            {
+              result.fixed[0]       = true;
+              result.final_value[0] = load_value;
+            }
+          else
+            result.final_value[1] = load_value;
         }
       return result;
     }

@@ -12,7 +12,7 @@ namespace surfin
                         "rectangle block",
                         dealii::Patterns::Selection(
                           "rectangle block|Cook's membrane|contact blocks|"
-                          "cylinder on block"),
+                          "cylinder on block|asperity pair"),
                         "rectangle block: the rubber blocks of 4.1.3 "
                         "(subsections 'geometry', 'boundary conditions'); "
                         "Cook's membrane: section 4.5.1 (subsection "
@@ -20,12 +20,15 @@ namespace surfin
                         "stacked blocks in contact (subsection \"contact "
                         "blocks\"); cylinder on block: a half cylinder "
                         "pressed onto a block (subsection \"cylinder on "
-                        "block\").");
+                        "block\"); asperity pair: two periodic surfaces "
+                        "with one asperity each, sheared off against each "
+                        "other (subsection \"asperity pair\").");
       prm.leave_subsection();
       RectangleBlock::declare_parameters(prm);
       CooksMembrane::declare_parameters(prm);
       ContactBlocks::declare_parameters(prm);
       CylinderOnBlock::declare_parameters(prm);
+      AsperityPair::declare_parameters(prm);
     }
 
 
@@ -40,6 +43,8 @@ namespace surfin
         scene = std::make_unique<ContactBlocks>();
       else if (prm.get("type") == "cylinder on block")
         scene = std::make_unique<CylinderOnBlock>();
+      else if (prm.get("type") == "asperity pair")
+        scene = std::make_unique<AsperityPair>();
       else
         scene = std::make_unique<RectangleBlock>();
       prm.leave_subsection();

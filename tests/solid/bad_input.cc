@@ -127,6 +127,12 @@ main()
             "notch.prm",
             base + "subsection geometry\n  set notch depth = 0.5\n"
                    "  set notch height = 0.1\nend\n");
+  case_with("periodic side edges that are no images",
+            "periodic.prm",
+            base + "subsection geometry\n  set notch depth = 0.5\n"
+                   "  set notch height = 0.8\nend\n"
+                   "subsection boundary conditions\n  set left = none\n"
+                   "  set right = none\n  set periodic sides = true\nend\n");
   std::cout << "--- missing file" << std::endl;
   const int missing =
     test_tools::run_application({"no_such_file.prm"}, nullptr, false);

@@ -4,7 +4,9 @@
 // plastic strain, opens the band from the notch root until the strip is in
 // two parts: then the top edge carries no load (its part hangs free). Asked:
 // the run completes without a failed CDT, the final mesh has two parts, the
-// reaction falls from its peak to zero, and elements were removed on the way.
+// reaction falls from its peak to zero, elements were removed on the way, and
+// summary.json reports the crack initiation (the first cell removed by the
+// reduced alpha) before the separation (two parts).
 // Without the separation the same strip stays in one part.
 #include "solid_test_tools.h"
 
@@ -44,6 +46,12 @@ main()
                 << "peak: "
                 << (std::abs(force.back()) < 1e-9 * peak ? "yes" : "no")
                 << ", elements removed: "
-                << (cells.back() < cells.front() ? "yes" : "no") << std::endl;
+                << (cells.back() < cells.front() ? "yes" : "no")
+                << "; crack initiation, then separation reported: "
+                << (summary.event_steps[1] > 0 &&
+                        summary.event_steps[2] > summary.event_steps[1]
+                      ? "yes"
+                      : "no")
+                << std::endl;
     }
 }

@@ -2,8 +2,8 @@
 // unknowns directly from the cells. It must be exactly the pattern of
 // DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false),
 // which the solver used before, for TRI3 (2 components) and P1P1 (3), with
-// fixed values on parts of the boundary; and it refuses constraints that
-// couple unknowns.
+// fixed values on parts of the boundary, and with constraints that couple
+// unknowns (periodic side edges).
 //
 // cell_entry_positions() must give, for every cell without constrained
 // dofs, the global entry index SparsityPattern::operator() finds for each
@@ -147,24 +147,44 @@ namespace
         std::cout << "  " << error.what() << std::endl;
       }
 
-    AffineConstraints<double> coupling;
-    coupling.add_line(0);
-    coupling.add_entry(0, 1, 0.5);
-    coupling.close();
-    try
-      {
-        surfin::solid::make_point_sparsity_pattern(cells,
-                                                   point_dofs,
-                                                   n_components,
-                                                   dof_handler.n_dofs(),
-                                                   coupling,
-                                                   direct);
-        std::cout << "  a coupling constraint was accepted" << std::endl;
-      }
-    catch (const std::invalid_argument &error)
-      {
-        std::cout << "  " << error.what() << std::endl;
-      }
+    // Periodic sides: u on the right edge tied to u on the left edge at the
+    // same height; the pattern gains the couplings through the ties.
+    AffineConstraints<double> periodic;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      for (unsigned int v = 0; v < 3; ++v)
+        if (cell->vertex(v)[0] == 1.0 && cell->vertex(v)[1] > 0.0)
+          for (const auto &other : dof_handler.active_cell_iterators())
+            for (unsigned int w = 0; w < 3; ++w)
+              if (other->vertex(w)[0] == 0.0 &&
+                  other->vertex(w)[1] == cell->vertex(v)[1])
+                for (unsigned int c = 0; c < n_components; ++c)
+                  {
+                    const auto right = cell->vertex_dof_index(v, c);
+                    if (!periodic.is_constrained(right))
+                      {
+                        periodic.add_line(right);
+                        periodic.add_entry(right,
+                                           other->vertex_dof_index(w, c),
+                                           1.0);
+                      }
+                  }
+    periodic.close();
+    DynamicSparsityPattern periodic_dsp(dof_handler.n_dofs());
+    DoFTools::make_sparsity_pattern(dof_handler, periodic_dsp, periodic, false);
+    SparsityPattern periodic_reference, periodic_direct;
+    periodic_reference.copy_from(periodic_dsp);
+    surfin::solid::make_point_sparsity_pattern(cells,
+                                               point_dofs,
+                                               n_components,
+                                               dof_handler.n_dofs(),
+                                               periodic,
+                                               periodic_direct);
+    std::cout << "  periodic sides: " << periodic.n_constraints()
+              << " tied unknowns, " << periodic_reference.n_nonzero_elements()
+              << " entries; same as DoFTools: "
+              << (same_pattern(periodic_direct, periodic_reference) ? "yes"
+                                                                    : "no")
+              << std::endl;
   }
 } // namespace
 

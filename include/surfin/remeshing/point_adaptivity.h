@@ -186,6 +186,10 @@ namespace surfin
       unsigned int n_insertions_skipped_no_boundary_edge = 0;
       /// Triangles above r_c^max whose corners belong to different groups.
       unsigned int n_insertions_skipped_groups = 0;
+      /// Triangles above r_c^max whose boundary edge lies on a periodic side
+      /// edge that has no image edge on the other side (or whose image was
+      /// split already).
+      unsigned int n_insertions_skipped_periodic = 0;
 
       /// Short edges kept by the termination criterion (2.63).
       unsigned int n_removals_skipped_termination = 0;
@@ -310,6 +314,12 @@ namespace surfin
      * Needed (one value per point) with InsertionRadius::plastic_strain,
      * ignored otherwise (may be empty).
      *
+     * @p periodic_pairs: points of periodic side edges that are images of
+     * each other, {left, right} (see periodic_pairs()). They are never
+     * removed, and a boundary edge between two of them is split only
+     * together with its image edge on the other side, whose midpoint is
+     * inserted with it: the sides stay images of each other.
+     *
      * If parameters.enable is false, nothing changes and the result is the
      * identity map.
      *
@@ -320,10 +330,12 @@ namespace surfin
      * interpolate_to_adapted_points()).
      */
     PointAdaptivityResult
-    adapt_points(PointCloud                      &cloud,
-                 const Mesh                      &mesh,
-                 const std::vector<double>       &nodal_plastic_strain,
-                 const PointAdaptivityParameters &parameters);
+    adapt_points(
+      PointCloud                                     &cloud,
+      const Mesh                                     &mesh,
+      const std::vector<double>                      &nodal_plastic_strain,
+      const PointAdaptivityParameters                &parameters,
+      const std::vector<std::array<unsigned int, 2>> &periodic_pairs = {});
 
 
     /**

@@ -53,6 +53,9 @@ namespace surfin
       double       initial_time_step = 1.0;
       double       minimum_time_step = 1.0e-6;
       unsigned int stop_after_steps  = 0;
+      /// Steps in a row with few Newton iterations after which dt doubles
+      /// (0: only at output times).
+      unsigned int growth_after_easy_steps = 0;
       // Newton.
       unsigned int max_newton_iterations = 20;
       double       relative_tolerance    = 1e-8;
@@ -107,6 +110,15 @@ namespace surfin
       unsigned int n_parts = 0;
       /// The contact of the last step (contact runs only).
       ContactStatistics contact;
+      /// The events of the run, in the order of event_names: the first
+      /// step with an active contact element (contact closure), with a cell
+      /// removed by the reduced alpha of the material separation (crack
+      /// initiation), and with more connected parts than bodies
+      /// (separation); step 0 where it did not happen.
+      static constexpr std::array<const char *, 3> event_names = {
+        {"contact_closure", "crack_initiation", "separation"}};
+      std::array<unsigned int, 3> event_steps = {{0, 0, 0}};
+      std::array<double, 3>       event_times = {{0.0, 0.0, 0.0}};
       /// Steps and wall time of the time loop of this invocation.
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
@@ -155,9 +167,16 @@ namespace surfin
         unsigned int output_index     = 0;
         unsigned int n_rollbacks      = 0;
         unsigned int n_newton         = 0;
+        /// Steps in a row with fewer than 6 Newton iterations since dt last
+        /// changed.
+        unsigned int n_easy_steps     = 0;
         double       reaction_force   = 0.0;
         double       reaction_force_x = 0.0;
         double       monitor_uy       = 0.0;
+        /// Step and time of the first contact closure, crack initiation and
+        /// separation (step 0: not yet), see RunSummary::events.
+        std::array<unsigned int, 3> event_steps = {{0, 0, 0}};
+        std::array<double, 3>       event_times = {{0.0, 0.0, 0.0}};
 
         remeshing::PointCloud          cloud;
         remeshing::Mesh                mesh;
@@ -240,6 +259,9 @@ namespace surfin
       std::vector<std::array<dealii::types::global_dof_index, 3>> point_dofs;
       /// The points whose reactions are summed (the scene's reaction tag).
       std::vector<unsigned int> reaction_points;
+      /// Points of the left and right side edges that are periodic images,
+      /// {left, right} (scenes with periodic sides).
+      std::vector<std::array<unsigned int, 2>> periodic_pairs;
       unsigned int monitor_point = dealii::numbers::invalid_unsigned_int;
 
       // The state of the run: what a rollback or restart restores.
@@ -364,6 +386,9 @@ namespace surfin
         unsigned int n_changed_cells = 0;
         unsigned int n_inserted      = 0;
         unsigned int n_removed       = 0;
+        /// Cells that the plain alpha test keeps and the reduced alpha of
+        /// the material separation removes (4.3.3).
+        unsigned int n_separated_cells = 0;
       };
       RemeshStatistics
       remesh();

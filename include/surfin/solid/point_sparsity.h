@@ -20,8 +20,9 @@ namespace surfin
      * their diagonal, and no row holds a constrained column: the pattern
      * DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false)
      * gives for such elements, built directly from the cells instead of
-     * through a DynamicSparsityPattern. Every constraint must fix a value
-     * (couple no unknowns); throws std::invalid_argument otherwise.
+     * through a DynamicSparsityPattern. Where a constraint couples
+     * unknowns (periodic sides), the pattern is built through
+     * AffineConstraints::add_entries_local_to_global() instead.
      * Instantiated for arrays of 3 and 4 unknowns per point.
      */
     template <std::size_t max_components>

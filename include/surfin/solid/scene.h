@@ -76,6 +76,15 @@ namespace surfin
       /// Tag of the point whose vertical displacement is reported.
       virtual std::uint8_t
       monitor_tag() const = 0;
+
+      /// Whether the left and right side edges of each body are periodic
+      /// images (figure 4.27): the displacements of opposite points are
+      /// tied equal.
+      virtual bool
+      periodic_sides() const
+      {
+        return false;
+      }
     };
 
     /**
@@ -84,9 +93,11 @@ namespace surfin
      * (section 4.1.3.1), so that the Delaunay mesh is regular. Edge tags:
      * left, right, bottom, top; the part 0 <= x <= load end of the top edge
      * carries the load: a prescribed vertical displacement (an indenter, u_x
-     * free) or a vertical dead-load traction t0 = P.N given as nodal forces
-     * of the reference edges. The monitored point is the top-left corner.
-     * Optionally a slot (a notch) is cut into the left edge at mid-height.
+     * free), a vertical dead-load traction t0 = P.N given as nodal forces
+     * of the reference edges, or a horizontal displacement with u_y = 0
+     * (simple shear, with periodic side edges a homogeneous state). The
+     * monitored point is the top-left corner. Optionally a slot (a notch) is
+     * cut into the left edge at mid-height.
      */
     class RectangleBlock : public Scene
     {
@@ -112,6 +123,12 @@ namespace surfin
         return monitor;
       }
 
+      bool
+      periodic_sides() const override
+      {
+        return periodic;
+      }
+
       /// The length of one edge of the seed grid.
       double
       seed_length() const
@@ -129,8 +146,12 @@ namespace surfin
       /// Constrained components of the four edges.
       std::array<std::array<bool, 2>, 4> edge_fixed{};
       bool                               load_is_traction = false;
-      double                             load_end_x       = 1.0;
-      double                             load_value       = -0.2;
+      /// The loaded part of the top edge is moved in x (u_y = 0) instead.
+      bool load_is_shear = false;
+      /// Whether the left and right edges are periodic images.
+      bool   periodic   = false;
+      double load_end_x = 1.0;
+      double load_value = -0.2;
       /// A slot cut into the left edge at mid-height (no points in
       /// x < notch depth, |y - height / 2| < notch height / 2).
       double notch_depth  = 0.0;
@@ -285,6 +306,77 @@ namespace surfin
       bool   full_model              = false;
       double tangential_displacement = 0.0;
       double normal_stage            = 1.0;
+    };
+
+
+    /**
+     * Two periodic cut-outs of surfaces with one sinusoidal asperity each,
+     * sheared off against each other (section 4.5.2, figure 4.27; the
+     * figure's dimensions are not in the text, so the geometry is a
+     * reconstruction: doc/pfem_solid.md and the scene's .prm say which and
+     * why). Body 0, the substrate, spans [0, period] x [0, substrate height]
+     * with the asperity y = h_s + A (1 + cos(2 pi (x - x_0) / w)) / 2 for
+     * |x - x_0| <= w / 2 on top; body 1, the counter body, hangs above it
+     * with its asperity pointing down, its tip the interference below the
+     * substrate asperity's crest and its flat part as far above the crest,
+     * and is upper thickness thick above that. Seeds: the seed size
+     * everywhere, growing linearly to the substrate edge seed size towards
+     * the substrate's bottom below the grading height. The substrate's
+     * bottom is fixed (tag bottom), the counter body's top edge (tag top)
+     * moves by the top displacement in x (linear ramp over the end time)
+     * with u_y = 0, and the side edges of each body are periodic images.
+     * Reported: the horizontal (and vertical) reaction of the top edge and
+     * u_y of its left corner.
+     */
+    class AsperityPair : public Scene
+    {
+    public:
+      /// Declares subsection "asperity pair".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return top;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+      bool
+      periodic_sides() const override
+      {
+        return true;
+      }
+
+      /// Height of the substrate's surface at @p x.
+      double
+      substrate_surface(const double x) const;
+      /// Height of the counter body's surface at @p x.
+      double
+      counter_surface(const double x) const;
+
+    private:
+      double period                   = 20.0;
+      double substrate_height         = 5.0;
+      double asperity_height          = 2.5;
+      double asperity_width           = 10.0;
+      double substrate_asperity_x     = 12.5;
+      double counter_asperity_x       = 8.5;
+      double interference             = 1.25;
+      double upper_thickness          = 7.5;
+      double seed_size                = 0.5;
+      double substrate_edge_seed_size = 2.0;
+      double grading_height           = 3.0;
+      double top_displacement         = 4.0;
     };
 
 
