@@ -458,8 +458,7 @@ namespace surfin
       make_constraints(state->time);
       // The reused LU factors belong to another sparsity pattern when the
       // contact couplings changed.
-      if (contact && !contact_mesh_current &&
-          contact->rebuild(cloud.X, state->mesh, cloud.group))
+      if (contact && !contact_mesh_current && rebuild_contact_mesh())
         tangent_lu_valid = false;
       if (vertex_dofs_only())
         {
@@ -493,6 +492,14 @@ namespace surfin
                                                  cell_dof_indices,
                                                  dofs_per_cell,
                                                  unconstrained);
+    }
+
+
+    bool
+    PFEMSolid::rebuild_contact_mesh()
+    {
+      dealii::TimerOutput::Scope timer(computing_timer, "contact mesh");
+      return contact->rebuild(state->cloud.X, state->mesh, state->cloud.group);
     }
 
 
@@ -1348,8 +1355,7 @@ namespace surfin
         // need a new sparsity pattern (and the reused LU factors are those
         // of another one).
         bool contact_mesh_current = false;
-        if (same_cells && contact &&
-            contact->rebuild(cloud.X, s.mesh, cloud.group))
+        if (same_cells && contact && rebuild_contact_mesh())
           {
             same_cells           = false;
             contact_mesh_current = true;

@@ -335,7 +335,8 @@ namespace surfin
           << ", \"solve\": " << time_of("solve")
           << ", \"solve_lu_factorisation\": "
           << time_of("solve: LU factorisation")
-          << ", \"output\": " << time_of("output") << "}";
+          << ", \"output\": " << time_of("output")
+          << ", \"contact_mesh\": " << time_of("contact mesh") << "}";
       out << ",\n  \"events\": {";
       for (unsigned int e = 0; e < 3; ++e)
         {

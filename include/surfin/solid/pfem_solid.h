@@ -312,6 +312,10 @@ namespace surfin
       /// for this mesh already).
       void
       setup_system(const bool contact_mesh_current = false);
+      /// The contact mesh of the mesh in state (timed as "contact mesh", a
+      /// part of "remeshing" in a remesh); whether the couplings changed.
+      bool
+      rebuild_contact_mesh();
       /// Triangulation and dof_handler of the mesh in state, unless current;
       /// unknowns at points are numbered as in point_dofs.
       void

@@ -1,0 +1,79 @@
+#!/usr/bin/python3
+"""The whole asperity-shearing scene (thesis 4.5.2, asperity_shearing.prm):
+wall time, steps, the share of each part of a step (contact meshing among
+them) and the events, for the scene's material-separation breakpoints (onset
+0.4, failure 0.9) and, side by side in the same invocation, for those of
+figure 4.20 (1.5, 3), with which the run does not crack. Writes
+doc/benchmarks/asperity_shearing.md and asperity_shearing_history.png (the
+reaction against the displacement, figure 4.28).
+
+Usage: asperity_shearing_run.py [--binary build/bin/asperity_shearing]
+Build in Release first (contrib/build.sh); one core per run."""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
+VARIANTS = [("scene: onset 0.4, failure 0.9", []),
+            ("figure 4.20: onset 1.5, failure 3",
+             ["--set", "remeshing/material separation/onset strain=1.5",
+              "--set", "remeshing/material separation/failure strain=3"])]
+SECTIONS = ["remeshing", "contact_mesh", "transfer", "assembly", "solve", "output"]
+
+
+def run(binary, extra, folder):
+    args = [binary, SCENE, "--output", folder, "--set", "output/vtu every=0",
+            "--set", "output/print timing=false"] + extra
+    env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    # A run that stops early (dt below the minimum) still writes summary.json.
+    subprocess.run(["taskset", "-c", "0"] + args, env=env, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    with open(os.path.join(folder, "summary.json")) as f:
+        return json.load(f)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/asperity_shearing"))
+    binary = parser.parse_args().binary
+    tmp = tempfile.mkdtemp()
+    velocity = 4e-3
+    rows, first = [], None
+    for k, (label, extra) in enumerate(VARIANTS):
+        folder = os.path.join(tmp, str(k))
+        summary = run(binary, extra, folder)
+        first = first or folder
+        wall = summary["wall_time_seconds"]
+        total = wall["time_loop"]
+        shares = " | ".join(f"{100 * wall[s] / total:.1f} %" for s in SECTIONS)
+        events = []
+        for name in ["contact_closure", "crack_initiation", "separation"]:
+            e = summary["events"][name]
+            events.append("-" if e is None else f"{e['time']:g} ms (u = {velocity * e['time']:.2f} mm)")
+        rows.append(f"| {label} | {summary['final_time']:g} | {summary['stop_reason']} | "
+                    f"{summary['steps']} | {summary['rollbacks']} | {total:.0f} s | {shares} | "
+                    + " | ".join(events) + " |\n")
+    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "contrib/plotting/plot_history.py"), first],
+                   check=True, stdout=subprocess.DEVNULL)
+    shutil.copy(os.path.join(first, "history.png"),
+                os.path.join(ROOT, "doc/benchmarks/asperity_shearing_history.png"))
+    with open(os.path.join(ROOT, "doc/benchmarks/asperity_shearing.md"), "w") as out:
+        out.write("# The asperity-shearing scene, whole run\n\n"
+                  "`contrib/benchmarks/asperity_shearing_run.py`: `asperity_shearing.prm` (P1P1, "
+                  "1830 initial elements, 1250 ms at 4e-3 mm/ms), Release, one core per run, both "
+                  "rows in one invocation. Shares are of the time loop; contact meshing is a part "
+                  "of remeshing.\n\n"
+                  "| material separation | end (ms) | stop | steps | rollbacks | wall | "
+                  + " | ".join(SECTIONS) + " | contact closure | crack initiation | separation |\n"
+                  "|" + "---|" * (9 + len(SECTIONS)) + "\n")
+        out.writelines(rows)
+        out.write("\n![reaction of the first row](asperity_shearing_history.png)\n")
+    print("wrote doc/benchmarks/asperity_shearing.md")
+
+
+if __name__ == "__main__":
+    main()
