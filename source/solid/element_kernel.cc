@@ -444,11 +444,14 @@ namespace surfin
           result.J += k.J * dV;
           result.von_mises += std::sqrt(1.5 * scalar_product(dev, dev)) * dV;
           result.plastic_strain += history[q].plastic.eps_p * dV;
+          result.deviatoric_mandel +=
+            determinant(F_stress) * std::sqrt(scalar_product(dev, dev)) * dV;
         }
       result.pressure /= volume;
       result.J /= volume;
       result.von_mises /= volume;
       result.plastic_strain /= volume;
+      result.deviatoric_mandel /= volume;
       return result;
     }
   } // namespace solid

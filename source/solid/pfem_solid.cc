@@ -1525,15 +1525,16 @@ namespace surfin
 
       const std::size_t n_cells = s.mesh.cells.size();
       Vector<double>    pressure(n_cells), volume_ratio(n_cells),
-        von_mises(n_cells), plastic_strain(n_cells);
+        von_mises(n_cells), plastic_strain(n_cells), deviatoric_mandel(n_cells);
       for_each_cell([&](const CellGeometry &geometry,
                         const LocalValues  &local) {
         const CellResults r = kernel_of(local.cell_index)
                                 .cell_results(geometry, local.history, local.d);
-        pressure[local.cell_index]       = r.pressure;
-        volume_ratio[local.cell_index]   = r.J;
-        von_mises[local.cell_index]      = r.von_mises;
-        plastic_strain[local.cell_index] = r.plastic_strain;
+        pressure[local.cell_index]          = r.pressure;
+        volume_ratio[local.cell_index]      = r.J;
+        von_mises[local.cell_index]         = r.von_mises;
+        plastic_strain[local.cell_index]    = r.plastic_strain;
+        deviatoric_mandel[local.cell_index] = r.deviatoric_mandel;
       });
 
       std::vector<std::string> names(2, "displacement");
@@ -1561,9 +1562,14 @@ namespace surfin
                                "von_Mises",
                                DataOut<2>::type_cell_data);
       if (plastic())
-        data_out.add_data_vector(plastic_strain,
-                                 "plastic_strain",
-                                 DataOut<2>::type_cell_data);
+        {
+          data_out.add_data_vector(plastic_strain,
+                                   "plastic_strain",
+                                   DataOut<2>::type_cell_data);
+          data_out.add_data_vector(deviatoric_mandel,
+                                   "dev_Mandel_norm",
+                                   DataOut<2>::type_cell_data);
+        }
       data_out.build_patches(mapping,
                              parameters.element == ElementType::tri6 ? 2 : 1);
 

@@ -87,6 +87,12 @@ namespace surfin
       double von_mises = 0.0;
       /// Equivalent plastic strain eps_p (0 for hyperelastic materials).
       double plastic_strain = 0.0;
+      /// ||dev M||, the driving stress of the plastic flow (figure 4.30).
+      /// For an isotropic elastic law the Mandel stress M = F_e^T tau
+      /// F_e^{-T} is similar to the Kirchhoff stress tau = J sigma, so
+      /// ||dev M|| = ||dev tau|| = J ||dev sigma|| (also for hyperelastic
+      /// materials, where it is that of tau).
+      double deviatoric_mandel = 0.0;
     };
 
     /**
