@@ -205,18 +205,8 @@ namespace surfin
                                const std::uint8_t                 row_tags,
                                const unsigned int                 body,
                                const std::function<bool(double)> &inside) {
-        const unsigned int  n = intervals(period, h);
-        std::vector<double> xs;
-        if (shifted)
-          {
-            xs.push_back(0.0);
-            for (unsigned int i = 0; i < n; ++i)
-              xs.push_back((i + 0.5) * period / n);
-            xs.push_back(period);
-          }
-        else
-          for (unsigned int i = 0; i <= n; ++i)
-            xs.push_back(i * period / n);
+        const std::vector<double> xs =
+          row_positions(period, intervals(period, h), shifted);
         for (const double x : xs)
           if (row_tags != 0 || inside(x))
             {

@@ -35,5 +35,24 @@ namespace surfin
         }
       return points;
     }
+
+
+    std::vector<double>
+    row_positions(const double length, const unsigned int n, const bool shifted)
+    {
+      const double        h = length / n;
+      std::vector<double> xs;
+      if (shifted)
+        {
+          xs.push_back(0.0);
+          for (unsigned int i = 0; i < n; ++i)
+            xs.push_back((i + 0.5) * h);
+          xs.push_back(length);
+        }
+      else
+        for (unsigned int i = 0; i <= n; ++i)
+          xs.push_back(i * h);
+      return xs;
+    }
   } // namespace solid
 } // namespace surfin

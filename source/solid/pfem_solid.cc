@@ -89,15 +89,20 @@ namespace surfin
           }
       }
 
-      /// The tolerance of periodic images: 1e-9 of the cloud's extent (the
-      /// tied displacements keep them equal up to rounding).
-      double
-      periodic_tolerance(const remeshing::PointCloud &cloud)
+      /// The periodic images of the scenes' left and right side edges,
+      /// equal heights within 1e-9 of the cloud's extent (the tied
+      /// displacements keep them equal up to rounding); throws
+      /// PeriodicPairingError.
+      std::vector<std::array<unsigned int, 2>>
+      side_edge_pairs(const remeshing::PointCloud &cloud)
       {
         double extent = 0.0;
         for (const auto &x : cloud.X)
           extent = std::max({extent, std::abs(x[0]), std::abs(x[1])});
-        return 1e-9 * extent;
+        return remeshing::periodic_pairs(cloud,
+                                         Scene::left,
+                                         Scene::right,
+                                         1e-9 * extent);
       }
     } // namespace
 
@@ -176,10 +181,7 @@ namespace surfin
           if (scene->periodic_sides())
             try
               {
-                remeshing::periodic_pairs(cloud,
-                                          Scene::left,
-                                          Scene::right,
-                                          periodic_tolerance(cloud));
+                side_edge_pairs(cloud);
               }
             catch (const remeshing::PeriodicPairingError &error)
               {
@@ -390,8 +392,7 @@ namespace surfin
       if (scene->periodic_sides())
         try
           {
-            periodic_pairs = remeshing::periodic_pairs(
-              cloud, Scene::left, Scene::right, periodic_tolerance(cloud));
+            periodic_pairs = side_edge_pairs(cloud);
           }
         catch (const remeshing::PeriodicPairingError &error)
           {

@@ -71,6 +71,9 @@ namespace surfin
                 << state->mesh.cells.size() << " elements, " << n_dofs
                 << " unknowns" << std::endl;
 
+      // Separation: more connected parts than bodies.
+      const unsigned int bodies = n_bodies(state->cloud);
+
       const auto   wall_start = std::chrono::steady_clock::now();
       const double start_time = state->time;
       const double end        = parameters.end_time;
@@ -153,15 +156,24 @@ namespace surfin
               s.time   = target;
               s.step += 1;
               s.n_newton += iterations;
-              s.reaction_force                   = reaction;
-              s.reaction_force_x                 = reaction_x;
-              s.monitor_uy                       = monitor;
-              const std::array<bool, 3> happened = {
-                {contact && contact_statistics.n_active > 0,
-                 remeshed.n_separated_cells > 0,
-                 remeshing::n_connected_parts(s.mesh) > n_bodies(s.cloud)}};
+              s.reaction_force   = reaction;
+              s.reaction_force_x = reaction_x;
+              s.monitor_uy       = monitor;
+              // Each event is looked for until it happened (the parts
+              // cost a pass over the cells).
+              const auto happened = [&](const unsigned int event) {
+                switch (event)
+                  {
+                    case 0:
+                      return contact && contact_statistics.n_active > 0;
+                    case 1:
+                      return remeshed.n_separated_cells > 0;
+                    default:
+                      return remeshing::n_connected_parts(s.mesh) > bodies;
+                  }
+              };
               for (unsigned int e = 0; e < 3; ++e)
-                if (happened[e] && s.event_steps[e] == 0)
+                if (s.event_steps[e] == 0 && happened(e))
                   {
                     s.event_steps[e] = s.step;
                     s.event_times[e] = s.time;

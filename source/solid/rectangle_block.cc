@@ -1,4 +1,5 @@
 #include <surfin/base/input_error.h>
+#include <surfin/solid/curve_seeding.h>
 #include <surfin/solid/scene.h>
 
 #include <cmath>
@@ -156,20 +157,9 @@ namespace surfin
       cloud.resize(0);
       for (unsigned int j = 0; j <= rows; ++j)
         {
-          const double        y       = j * dy;
-          const bool          shifted = shift_rows && (j % 2 == 1);
-          std::vector<double> xs;
-          if (shifted)
-            {
-              xs.push_back(0.0);
-              for (unsigned int i = 0; i < columns; ++i)
-                xs.push_back((i + 0.5) * h);
-              xs.push_back(width);
-            }
-          else
-            for (unsigned int i = 0; i <= columns; ++i)
-              xs.push_back(i * h);
-
+          const double              y       = j * dy;
+          const bool                shifted = shift_rows && (j % 2 == 1);
+          const std::vector<double> xs = row_positions(width, columns, shifted);
           for (const double x : xs)
             {
               if (x < notch_depth - tol &&
