@@ -40,18 +40,18 @@ namespace surfin
     std::vector<double>
     row_positions(const double length, const unsigned int n, const bool shifted)
     {
-      const double        h = length / n;
+      // i length / n, not i (length / n): one rounding per position.
       std::vector<double> xs;
       if (shifted)
         {
           xs.push_back(0.0);
           for (unsigned int i = 0; i < n; ++i)
-            xs.push_back((i + 0.5) * h);
+            xs.push_back((i + 0.5) * length / n);
           xs.push_back(length);
         }
       else
         for (unsigned int i = 0; i <= n; ++i)
-          xs.push_back(i * h);
+          xs.push_back(i * length / n);
       return xs;
     }
   } // namespace solid
