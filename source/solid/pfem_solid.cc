@@ -15,6 +15,7 @@
 #include <surfin/solid/point_sparsity.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -1460,18 +1461,49 @@ namespace surfin
       std::ofstream elements = file("elements");
       elements << std::setprecision(10)
                << "x,y,pressure,normal_gap,tangential_gap,status,base_body\n";
+      // The same per element, as triangles in the current placement for
+      // ParaView (contact-NNNNN.vtu, series contact.pvd): one patch per
+      // element, its values constant over it.
+      const std::vector<std::string> names = {
+        "pressure", "normal_gap", "tangential_gap", "status", "base_body"};
+      std::vector<dealii::DataOutBase::Patch<2, 2>> patches;
       for (unsigned int k = 0; k < contact->n_elements(); ++k)
         {
           const auto &nodes  = contact->contact_mesh().cells[k].nodes;
           const auto  middle = position(nodes[0]) +
                               0.5 * (position(nodes[1]) - position(nodes[0]));
-          const auto &q = contact->quantities(k);
-          elements << middle[0] << ',' << middle[1] << ','
-                   << -q.normal_multiplier << ',' << q.normal_gap << ','
-                   << q.tangential_gap << ','
+          const auto                 &q      = contact->quantities(k);
+          const std::array<double, 5> values = {
+            {-q.normal_multiplier,
+             q.normal_gap,
+             q.tangential_gap,
+             static_cast<double>(contact->status(k)),
+             static_cast<double>(cloud.group[nodes[0]])}};
+          elements << middle[0] << ',' << middle[1] << ',' << values[0] << ','
+                   << values[1] << ',' << values[2] << ','
                    << static_cast<int>(contact->status(k)) << ','
                    << cloud.group[nodes[0]] << '\n';
+
+          dealii::DataOutBase::Patch<2, 2> patch;
+          patch.reference_cell = dealii::ReferenceCells::Triangle;
+          patch.n_subdivisions = 1;
+          for (unsigned int v = 0; v < 3; ++v)
+            patch.vertices[v] = position(nodes[v]);
+          patch.data.reinit(names.size(), 3);
+          for (unsigned int d = 0; d < names.size(); ++d)
+            for (unsigned int v = 0; v < 3; ++v)
+              patch.data(d, v) = values[d];
+          patch.patch_index = k;
+          patches.push_back(patch);
         }
+      {
+        std::ostringstream name;
+        name << "contact-" << std::setw(5) << std::setfill('0') << index
+             << ".vtu";
+        std::ofstream vtu(parameters.output_directory + "/" + name.str());
+        dealii::DataOutBase::write_vtu(
+          patches, names, {}, dealii::DataOutBase::VtkFlags(), vtu);
+      }
 
       // The contact force on each boundary point, and as a pressure: its
       // component along the outward normal (mean of the adjacent boundary
@@ -1582,6 +1614,24 @@ namespace surfin
       s.vtu_records.emplace_back(s.time, name.str());
       std::ofstream pvd(parameters.output_directory + "/solution.pvd");
       DataOutBase::write_pvd_record(pvd, s.vtu_records);
+      if (contact)
+        {
+          // The contact elements of the same output steps (write_contact()
+          // has written them; the initial output has none).
+          std::vector<std::pair<double, std::string>> contact_records;
+          for (const auto &[time, solution_name] : s.vtu_records)
+            {
+              const std::string contact_name =
+                "contact-" +
+                solution_name.substr(std::string("solution-").size());
+              if (std::filesystem::exists(parameters.output_directory + "/" +
+                                          contact_name))
+                contact_records.emplace_back(time, contact_name);
+            }
+          std::ofstream contact_pvd(parameters.output_directory +
+                                    "/contact.pvd");
+          DataOutBase::write_pvd_record(contact_pvd, contact_records);
+        }
     }
   } // namespace solid
 } // namespace surfin
