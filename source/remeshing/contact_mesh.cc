@@ -129,65 +129,117 @@ namespace surfin
     }
 
 
+    namespace
+    {
+      /// The boundary edges of a bulk mesh with their cells, outward
+      /// normals and heights, and its boundary points with their frames.
+      struct BoundaryGeometry
+      {
+        std::vector<BoundaryEdge>             edges;
+        std::map<std::uint64_t, unsigned int> edge_index;
+        /// The index of a boundary point in frames.points.
+        std::map<unsigned int, unsigned int> local;
+        BoundaryPointFrames                  frames;
+      };
+
+      BoundaryGeometry
+      boundary_geometry(const std::vector<Point2> &X, const Mesh &bulk)
+      {
+        // The bulk cell of each directed cell edge (cells are
+        // counter-clockwise, so a boundary edge a -> b is an edge a -> b of
+        // its cell).
+        std::map<std::pair<unsigned int, unsigned int>, unsigned int> owner;
+        for (unsigned int c = 0; c < bulk.cells.size(); ++c)
+          for (unsigned int k = 0; k < 3; ++k)
+            owner[{bulk.cells[c][k], bulk.cells[c][(k + 1) % 3]}] = c;
+
+        BoundaryGeometry geometry;
+        auto            &frames = geometry.frames;
+        for (const auto &[a, b] : bulk.boundary_edges)
+          {
+            BoundaryEdge edge;
+            edge.a               = a;
+            edge.b               = b;
+            edge.cell            = owner.at({a, b});
+            const Vector2 t      = X[b] - X[a];
+            const double  length = t.norm();
+            edge.normal          = Vector2({t[1] / length, -t[0] / length});
+            const auto   &cell   = bulk.cells[edge.cell];
+            const Point2 &p0 = X[cell[0]], &p1 = X[cell[1]], &p2 = X[cell[2]];
+            const double  area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
+                                 (p2[0] - p0[0]) * (p1[1] - p0[1]);
+            edge.height                         = area2 / length;
+            geometry.edge_index[edge_key(a, b)] = geometry.edges.size();
+            geometry.edges.push_back(edge);
+            for (const unsigned int p : {a, b})
+              if (geometry.local.emplace(p, frames.points.size()).second)
+                {
+                  frames.points.push_back(p);
+                  frames.normal.emplace_back();
+                  frames.height.push_back(std::numeric_limits<double>::max());
+                }
+            for (const unsigned int p : {a, b})
+              {
+                const unsigned int i = geometry.local[p];
+                frames.normal[i] += edge.normal;
+                frames.height[i] = std::min(frames.height[i], edge.height);
+              }
+          }
+        for (auto &v : frames.normal)
+          v /= std::max(v.norm(), 1e-300);
+        return geometry;
+      }
+    } // namespace
+
+
+    BoundaryPointFrames
+    boundary_point_frames(const std::vector<Point2> &X, const Mesh &bulk)
+    {
+      return boundary_geometry(X, bulk).frames;
+    }
+
+
+    std::vector<Vector2>
+    self_contact_offsets(const std::vector<Point2>       &X,
+                         const Mesh                      &bulk,
+                         const ContactMesh               &contact,
+                         const std::vector<unsigned int> &body,
+                         const double                     fraction)
+    {
+      std::vector<Vector2>   offsets(X.size());
+      std::set<unsigned int> candidates;
+      for (const auto &cell : contact.cells)
+        if (body[cell.nodes[0]] == body[cell.nodes[1]] &&
+            body[cell.nodes[0]] == body[cell.nodes[2]])
+          candidates.insert(cell.nodes.begin(), cell.nodes.end());
+      if (candidates.empty())
+        return offsets;
+      const BoundaryPointFrames frames = boundary_point_frames(X, bulk);
+      for (unsigned int i = 0; i < frames.points.size(); ++i)
+        if (candidates.count(frames.points[i]) > 0)
+          offsets[frames.points[i]] =
+            -fraction * frames.height[i] * frames.normal[i];
+      return offsets;
+    }
+
+
     ContactMesh
     generate_contact_mesh(const std::vector<Point2>       &X,
                           const Mesh                      &bulk,
                           const std::vector<unsigned int> &body,
                           const ContactMeshParameters     &parameters)
     {
-      // The bulk cell of each directed cell edge (cells are
-      // counter-clockwise, so a boundary edge a -> b is an edge a -> b of
-      // its cell).
-      std::map<std::pair<unsigned int, unsigned int>, unsigned int> owner;
-      for (unsigned int c = 0; c < bulk.cells.size(); ++c)
-        for (unsigned int k = 0; k < 3; ++k)
-          owner[{bulk.cells[c][k], bulk.cells[c][(k + 1) % 3]}] = c;
-
-      // Boundary edges with outward normal and the height of their cell;
-      // boundary points with their local index.
-      std::vector<BoundaryEdge>             edges;
-      std::map<std::uint64_t, unsigned int> edge_index;
-      std::vector<unsigned int>             points;
-      std::map<unsigned int, unsigned int>  local;
-      for (const auto &[a, b] : bulk.boundary_edges)
-        {
-          BoundaryEdge edge;
-          edge.a               = a;
-          edge.b               = b;
-          edge.cell            = owner.at({a, b});
-          const Vector2 t      = X[b] - X[a];
-          const double  length = t.norm();
-          edge.normal          = Vector2({t[1] / length, -t[0] / length});
-          const auto   &cell   = bulk.cells[edge.cell];
-          const Point2 &p0 = X[cell[0]], &p1 = X[cell[1]], &p2 = X[cell[2]];
-          const double  area2 = (p1[0] - p0[0]) * (p2[1] - p0[1]) -
-                               (p2[0] - p0[0]) * (p1[1] - p0[1]);
-          edge.height                = area2 / length;
-          edge_index[edge_key(a, b)] = edges.size();
-          edges.push_back(edge);
-          for (const unsigned int p : {a, b})
-            if (local.emplace(p, points.size()).second)
-              points.push_back(p);
-        }
-
-      // Vertex normals (mean of the adjacent edges' normals) and the
-      // smallest adjacent element height.
-      const unsigned int   n = points.size();
-      std::vector<Vector2> normal(n);
-      std::vector<double>  height(n, std::numeric_limits<double>::max());
+      const BoundaryGeometry geometry   = boundary_geometry(X, bulk);
+      const auto            &edges      = geometry.edges;
+      const auto            &edge_index = geometry.edge_index;
+      const auto            &local      = geometry.local;
+      const auto            &points     = geometry.frames.points;
+      const auto            &normal     = geometry.frames.normal;
+      const auto            &height     = geometry.frames.height;
+      const unsigned int     n          = points.size();
       std::vector<std::array<unsigned int, 2>> constraints;
       for (const auto &edge : edges)
-        {
-          const unsigned int a = local[edge.a], b = local[edge.b];
-          constraints.push_back({{a, b}});
-          for (const unsigned int p : {a, b})
-            {
-              normal[p] += edge.normal;
-              height[p] = std::min(height[p], edge.height);
-            }
-        }
-      for (auto &v : normal)
-        v /= std::max(v.norm(), 1e-300);
+        constraints.push_back({{local.at(edge.a), local.at(edge.b)}});
 
       ContactMesh                              result;
       std::vector<Point2>                      Y(n);
@@ -253,7 +305,7 @@ namespace surfin
           if (n_boundary != 1)
             continue;
           const BoundaryEdge &edge = edges[base];
-          const unsigned int  a = local[edge.a], b = local[edge.b];
+          const unsigned int  a = local.at(edge.a), b = local.at(edge.b);
           // The normal of the shrunk base side, outward as the boundary is
           // oriented (the thesis takes its sign from the mean of the vertex
           // normals, which is the same for a boundary that is not folded).
@@ -288,7 +340,7 @@ namespace surfin
       for (const unsigned int base : bases)
         {
           const double length =
-            (Y[local[edges[base].b]] - Y[local[edges[base].a]]).norm();
+            (Y[local.at(edges[base].b)] - Y[local.at(edges[base].a)]).norm();
           sum += length;
           shortest = std::min(shortest, length);
         }
@@ -298,8 +350,8 @@ namespace surfin
       for (const auto &[base, c] : candidates)
         {
           const BoundaryEdge &edge = edges[base];
-          const Point2       &y_a = Y[local[edge.a]], &y_b = Y[local[edge.b]];
-          double              size;
+          const Point2 &y_a = Y[local.at(edge.a)], &y_b = Y[local.at(edge.b)];
+          double        size;
           if (parameters.size_measure == ContactSizeMeasure::circumradius)
             size = circumradius(y_a, y_b, Y[c]);
           else

@@ -874,22 +874,46 @@ namespace surfin
           if (contact &&
               iteration == parameters.contact.freeze_active_set_after)
             contact->freeze_active_set();
+          // Once the contact statuses are frozen the step's problem is
+          // smooth, but a large step can start outside Newton's region of
+          // convergence, where full corrections make the residual wander
+          // (hertz_cylinder.prm at dt = 0.125: 1e5..1e7 for 16 iterations
+          // with a frozen set). There the correction is halved, up to 4
+          // times, while the residual grows.
+          const bool backtrack =
+            contact && iteration > parameters.contact.freeze_active_set_after;
           std::array<double, 2> norms;
           double                dirichlet_gap = 0;
-          for (unsigned int cut = 0;; ++cut)
-            try
-              {
-                dirichlet_gap = make_constraints(time);
-                norms         = assemble(time, dt, !predicted_converged);
+          for (unsigned int cut = 0, halving = 0;;)
+            {
+              try
+                {
+                  dirichlet_gap = make_constraints(time);
+                  norms         = assemble(time, dt, !predicted_converged);
+                }
+              catch (const StepFailure &)
+                {
+                  if (iteration == 0 || cut == 6)
+                    throw;
+                  ++cut;
+                  delta *= 0.5;
+                  state->solution -= delta;
+                  continue;
+                }
+              bool grew = false;
+              for (unsigned int b = 0; b < 2; ++b)
+                grew =
+                  grew || (norms[b] > previous[b] && norms[b] > threshold(b));
+              if (!backtrack || !grew || halving == 4)
                 break;
-              }
-            catch (const StepFailure &)
-              {
-                if (iteration == 0 || cut == 6)
-                  throw;
-                delta *= 0.5;
-                state->solution -= delta;
-              }
+              ++halving;
+              delta *= 0.5;
+              state->solution -= delta;
+              if (parameters.verbose_newton)
+                std::cout << "    residual grew to " << std::scientific
+                          << std::setprecision(3) << norms[0]
+                          << ": correction halved" << std::endl;
+            }
           // A changed active set is a new problem: not converged yet.
           const bool active_set_changed =
             contact && contact->active_set_changed();
@@ -919,6 +943,9 @@ namespace surfin
               print("u", 0);
               if (parameters.element == ElementType::p1p1)
                 print("phi", 1);
+              if (contact)
+                line << "  contact " << contact->n_active() << " active"
+                     << (active_set_changed ? ", set changed" : "");
               std::cout << line.str() << std::endl;
             }
           if (iteration > 0 && dirichlet_gap <= 1e-12 && !active_set_changed)
@@ -1266,6 +1293,12 @@ namespace surfin
                   parameters.material_separation.enable
                 ? nodal_plastic_strain()
                 : std::vector<double>();
+            // Self-contact (4.3.5): the candidates of the last contact mesh
+            // move inwards for the CDT and the alpha shape of the bulk.
+            std::vector<remeshing::Vector2> cdt_offsets;
+            if (contact && parameters.contact.mesh.self_contact)
+              cdt_offsets = remeshing::self_contact_offsets(
+                cloud.X, s.mesh, contact->contact_mesh(), cloud.group);
             if (parameters.point_adaptivity.enable)
               {
                 auto result =
@@ -1280,13 +1313,33 @@ namespace surfin
                   for (unsigned int k = 0; k < result.parents[p].n_parents; ++k)
                     adapted[p] += result.parents[p].weight[k] *
                                   strain[result.parents[p].parent[k]];
-                strain                = std::move(adapted);
+                strain = std::move(adapted);
+                // An inserted point between two candidates moves with them.
+                if (!cdt_offsets.empty())
+                  {
+                    std::vector<remeshing::Vector2> offsets(cloud.size());
+                    for (unsigned int p = 0; p < cloud.size(); ++p)
+                      for (unsigned int k = 0; k < result.parents[p].n_parents;
+                           ++k)
+                        offsets[p] += result.parents[p].weight[k] *
+                                      cdt_offsets[result.parents[p].parent[k]];
+                    cdt_offsets = std::move(offsets);
+                  }
                 statistics.n_inserted = result.n_inserted();
                 statistics.n_removed  = result.n_removed();
                 constrained_edges     = std::move(result.boundary_edges);
                 new_index             = std::move(result.new_index);
               }
 
+            std::vector<remeshing::Point2> moved;
+            if (!cdt_offsets.empty())
+              {
+                moved = cloud.X;
+                for (unsigned int p = 0; p < moved.size(); ++p)
+                  moved[p] += cdt_offsets[p];
+              }
+            const std::vector<remeshing::Point2> &cdt_placements =
+              cdt_offsets.empty() ? cloud.X : moved;
             remeshing::Mesh mesh;
             try
               {
@@ -1303,12 +1356,12 @@ namespace surfin
                         (strain[cell[0]] + strain[cell[1]] + strain[cell[2]]) /
                         3.0);
                     if (factor < 1.0 &&
-                        remeshing::passes_alpha_test(cloud.X,
+                        remeshing::passes_alpha_test(cdt_placements,
                                                      cell,
                                                      parameters.alpha_shape,
                                                      cloud.d_avg,
                                                      1.0) &&
-                        !remeshing::passes_alpha_test(cloud.X,
+                        !remeshing::passes_alpha_test(cdt_placements,
                                                       cell,
                                                       parameters.alpha_shape,
                                                       cloud.d_avg,
@@ -1317,7 +1370,7 @@ namespace surfin
                     return factor;
                   };
                 mesh = remeshing::generate_body_meshes(
-                  cloud.X,
+                  cdt_placements,
                   cloud.group,
                   constrained_edges,
                   parameters.alpha_shape,

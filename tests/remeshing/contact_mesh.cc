@@ -14,6 +14,8 @@
 #include <surfin/remeshing/alpha_shape_mesher.h>
 #include <surfin/remeshing/contact_mesh.h>
 
+#include "remeshing_test_tools.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -23,37 +25,7 @@ using namespace surfin::remeshing;
 
 namespace
 {
-  /// A block [x0, x0 + w] x [y0, y0 + w] of n x n cells, body index b.
-  void
-  add_block(std::vector<Point2>       &X,
-            std::vector<unsigned int> &body,
-            Mesh                      &mesh,
-            const double               x0,
-            const double               y0,
-            const double               w,
-            const unsigned int         n,
-            const unsigned int         b)
-  {
-    std::vector<Point2> block;
-    for (unsigned int j = 0; j <= n; ++j)
-      for (unsigned int i = 0; i <= n; ++i)
-        block.emplace_back(x0 + w * i / n, y0 + w * j / n);
-    AlphaShapeParameters all;
-    all.alpha         = 1e30;
-    const Mesh own    = generate_alpha_shape_mesh(block, {}, all, {});
-    const auto offset = X.size();
-    for (const auto &p : block)
-      {
-        X.push_back(p);
-        body.push_back(b);
-      }
-    for (auto cell : own.cells)
-      {
-        for (auto &v : cell)
-          v += offset;
-        mesh.cells.push_back(cell);
-      }
-  }
+  using remeshing_tests::add_block;
 
 
   void

@@ -1,6 +1,7 @@
 // Small helpers shared by the remeshing tests.
 #pragma once
 
+#include <surfin/remeshing/alpha_shape_mesher.h>
 #include <surfin/remeshing/point_cloud.h>
 
 #include <array>
@@ -22,6 +23,40 @@ namespace remeshing_tests
           0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
       }
     return area;
+  }
+
+  /// Adds a block [x0, x0 + w] x [y0, y0 + w] of n x n cells (each square
+  /// cut into two triangles), its points in body @p b.
+  inline void
+  add_block(std::vector<surfin::remeshing::Point2> &X,
+            std::vector<unsigned int>              &body,
+            surfin::remeshing::Mesh                &mesh,
+            const double                            x0,
+            const double                            y0,
+            const double                            w,
+            const unsigned int                      n,
+            const unsigned int                      b)
+  {
+    std::vector<surfin::remeshing::Point2> block;
+    for (unsigned int j = 0; j <= n; ++j)
+      for (unsigned int i = 0; i <= n; ++i)
+        block.emplace_back(x0 + w * i / n, y0 + w * j / n);
+    surfin::remeshing::AlphaShapeParameters all;
+    all.alpha = 1e30;
+    const surfin::remeshing::Mesh own =
+      surfin::remeshing::generate_alpha_shape_mesh(block, {}, all, {});
+    const auto offset = X.size();
+    for (const auto &p : block)
+      {
+        X.push_back(p);
+        body.push_back(b);
+      }
+    for (auto cell : own.cells)
+      {
+        for (auto &v : cell)
+          v += offset;
+        mesh.cells.push_back(cell);
+      }
   }
 
   /// Boundary loops as "a->b ..." with " |" between loops.

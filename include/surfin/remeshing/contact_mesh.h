@@ -119,5 +119,41 @@ namespace surfin
                           const Mesh                      &bulk,
                           const std::vector<unsigned int> &body,
                           const ContactMeshParameters     &parameters);
+
+    /**
+     * The boundary points of a bulk mesh with their vertex normals (the mean
+     * of the adjacent boundary edges' outward normals, normalised) and the
+     * smallest height of the adjacent boundary cells over their boundary
+     * edge: what the contact mesh shrinks the boundary by (4.3.4) and the
+     * self-contact treatment moves its candidates by (4.3.5).
+     */
+    struct BoundaryPointFrames
+    {
+      std::vector<unsigned int> points;
+      std::vector<Vector2>      normal;
+      std::vector<double>       height;
+    };
+
+    BoundaryPointFrames
+    boundary_point_frames(const std::vector<Point2> &X, const Mesh &bulk);
+
+    /**
+     * Self-contact (section 4.3.5): the displacements of the points for the
+     * next bulk CDT. The candidates are the nodes of the contact cells of
+     * @p contact (the contact mesh of the last step, on the bulk mesh
+     * @p bulk at the placements @p X) whose three nodes belong to one body;
+     * each moves by @p fraction (the thesis: 5 %) of its element height
+     * against its vertex normal. A closed self-contact (a separated chip on
+     * its base, both in one body) would otherwise give the CDT of the body
+     * zero-thickness cells or crossing boundary edges. The moved placements
+     * serve the CDT and the alpha shape only; the cells are used on the
+     * real placements. Zero for every other point.
+     */
+    std::vector<Vector2>
+    self_contact_offsets(const std::vector<Point2>       &X,
+                         const Mesh                      &bulk,
+                         const ContactMesh               &contact,
+                         const std::vector<unsigned int> &body,
+                         const double                     fraction = 0.05);
   } // namespace remeshing
 } // namespace surfin
