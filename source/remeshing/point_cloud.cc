@@ -370,7 +370,7 @@ namespace surfin
       return d_avg;
     }
     unsigned int
-    n_connected_parts(const Mesh &mesh)
+    n_connected_parts(const Mesh &mesh, const unsigned int min_cells)
     {
       unsigned int n_points = 0;
       for (const auto &cell : mesh.cells)
@@ -388,10 +388,14 @@ namespace surfin
       for (const auto &cell : mesh.cells)
         for (unsigned int k = 1; k < 3; ++k)
           root[find(cell[k])] = find(cell[0]);
-      std::vector<bool> is_root(n_points, false);
+      std::vector<unsigned int> cells_of_root(n_points, 0);
       for (const auto &cell : mesh.cells)
-        is_root[find(cell[0])] = true;
-      return std::count(is_root.begin(), is_root.end(), true);
+        ++cells_of_root[find(cell[0])];
+      return std::count_if(cells_of_root.begin(),
+                           cells_of_root.end(),
+                           [&](const unsigned int n) {
+                             return n > 0 && n >= min_cells;
+                           });
     }
   } // namespace remeshing
 } // namespace surfin

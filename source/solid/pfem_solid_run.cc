@@ -71,7 +71,8 @@ namespace surfin
                 << state->mesh.cells.size() << " elements, " << n_dofs
                 << " unknowns" << std::endl;
 
-      // Separation: more connected parts than bodies.
+      // Separation: more connected parts (of at least 1 % of the cells)
+      // than bodies.
       const unsigned int bodies = n_bodies(state->cloud);
 
       const auto   wall_start = std::chrono::steady_clock::now();
@@ -169,7 +170,10 @@ namespace surfin
                     case 1:
                       return remeshed.n_separated_cells > 0;
                     default:
-                      return remeshing::n_connected_parts(s.mesh) > bodies;
+                      // A part of at least 1 % of the cells: a few cells
+                      // cut off at a crack are no separated chip.
+                      return remeshing::n_connected_parts(
+                               s.mesh, s.mesh.cells.size() / 100 + 1) > bodies;
                   }
               };
               for (unsigned int e = 0; e < 3; ++e)

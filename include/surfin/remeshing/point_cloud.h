@@ -138,9 +138,10 @@ namespace surfin
                           const Mesh                      &mesh);
 
     /// The number of connected parts of @p mesh (cells joined by a common
-    /// point), e.g. of a body that separated.
+    /// point) with at least @p min_cells cells, e.g. of a body that
+    /// separated.
     unsigned int
-    n_connected_parts(const Mesh &mesh);
+    n_connected_parts(const Mesh &mesh, const unsigned int min_cells = 1);
 
     /// Circumradius of the triangle (a, b, c); infinite if it is degenerate.
     double

@@ -113,8 +113,8 @@ namespace surfin
       /// The events of the run, in the order of event_names: the first
       /// step with an active contact element (contact closure), with a cell
       /// removed by the reduced alpha of the material separation (crack
-      /// initiation), and with more connected parts than bodies
-      /// (separation); step 0 where it did not happen.
+      /// initiation), and with more connected parts of at least 1 % of the
+      /// cells than bodies (separation); step 0 where it did not happen.
       static constexpr std::array<const char *, 3> event_names = {
         {"contact_closure", "crack_initiation", "separation"}};
       std::array<unsigned int, 3> event_steps = {{0, 0, 0}};
