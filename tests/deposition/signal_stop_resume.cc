@@ -10,42 +10,17 @@
 // every 10 outputs, so that the stop falls between them.
 #include <deal.II/base/multithread_info.h>
 
-#include <sys/types.h>
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <chrono>
-#include <csignal>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <thread>
-#include <unistd.h>
 #include <vector>
 
+#include "../signal_test_tools.h"
 #include "deposition_test_tools.h"
 
 namespace
 {
-  std::string
-  content(const std::string &file)
-  {
-    std::ifstream      in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  std::size_t
-  lines(const std::string &file)
-  {
-    const std::string text = content(file);
-    return std::count(text.begin(), text.end(), '\n');
-  }
-
   /// ded_deposition on the gravity-current scene into @p directory, with
   /// its progress lines discarded; returns the exit code.
   int
@@ -79,57 +54,21 @@ main()
     std::filesystem::remove_all(directory);
   run("uninterrupted", false);
 
-  const pid_t child = fork();
-  if (child == 0)
-    {
-      if (!std::freopen("interrupted-stderr.txt", "w", stderr))
-        _exit(1);
-      _exit(run("interrupted", false));
-    }
-  // Header and 40 steps written: the time loop is running.
-  const auto start = std::chrono::steady_clock::now();
-  while (lines("interrupted/history.csv") < 41 &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(child, SIGTERM);
-  int status = 0;
-  waitpid(child, &status, 0);
-  std::cout << "exit status "
-            << (WIFEXITED(status) ? std::to_string(WEXITSTATUS(status))
-                                  : "none (killed by the signal)")
-            << std::endl;
-  const std::string summary = content("interrupted/summary.json");
-  const auto        has     = [&](const std::string &text) {
-    return summary.find(text) != std::string::npos ? "yes" : "no";
-  };
-  std::cout << "summary: not completed " << has("\"completed\": false")
-            << ", stop reason SIGTERM " << has("\"stop_reason\": \"SIGTERM\"")
-            << std::endl;
-  const std::string message = content("interrupted-stderr.txt");
-  std::cout << "one line on stderr that says how to resume: "
-            << (std::count(message.begin(), message.end(), '\n') == 1 &&
-                    message.find("stopped by SIGTERM") != std::string::npos &&
-                    message.find("restart/resume=true") != std::string::npos
-                  ? "yes"
-                  : "no")
-            << std::endl;
-  std::cout << "stopped before the end: "
-            << (lines("interrupted/history.csv") <
-                    lines("uninterrupted/history.csv")
-                  ? "yes"
-                  : "no")
-            << std::endl;
+  test_tools::stop_with_sigterm([]() { return run("interrupted", false); },
+                                "interrupted",
+                                41,
+                                "uninterrupted");
 
   std::cout << "resumed run exit status " << run("interrupted", true)
             << std::endl;
   std::cout << "history.csv identical to the uninterrupted run: "
-            << (content("uninterrupted/history.csv") ==
-                    content("interrupted/history.csv")
+            << (test_tools::same_file_content("uninterrupted/history.csv",
+                                              "interrupted/history.csv")
                   ? "yes"
                   : "no")
             << "; final restart files identical: "
-            << (content("uninterrupted/restart.bin") ==
-                    content("interrupted/restart.bin")
+            << (test_tools::same_file_content("uninterrupted/restart.bin",
+                                              "interrupted/restart.bin")
                   ? "yes"
                   : "no")
             << std::endl;

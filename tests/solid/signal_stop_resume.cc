@@ -12,18 +12,10 @@
 // written every 100 output steps only, so that the stop falls between them
 // and the reused LU factors matter. "stop after steps" at a step between
 // restart files (the same stop without a signal) is checked the same way.
+#include "../signal_test_tools.h"
 #include "solid_test_tools.h"
 
-#include <sys/types.h>
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <chrono>
-#include <csignal>
-#include <cstdio>
 #include <filesystem>
-#include <thread>
-#include <unistd.h>
 
 namespace
 {
@@ -50,13 +42,6 @@ namespace
     all.insert(all.end(), common.begin(), common.end());
     all.insert(all.end(), extra.begin(), extra.end());
     return all;
-  }
-
-  std::size_t
-  lines(const std::string &file)
-  {
-    const std::string text = test_tools::file_content(file);
-    return std::count(text.begin(), text.end(), '\n');
   }
 
   void
@@ -88,49 +73,14 @@ main()
   std::string log;
   test_tools::run_application(arguments("uninterrupted"), &log);
 
-  const pid_t child = fork();
-  if (child == 0)
-    {
-      // The line that says how to resume goes to stderr.
-      if (!std::freopen("interrupted-stderr.txt", "w", stderr))
-        _exit(1);
+  test_tools::stop_with_sigterm(
+    [&]() {
       std::string child_log;
-      const int   code =
-        test_tools::run_application(arguments("interrupted"), &child_log);
-      _exit(code);
-    }
-  // Header and 50 steps written: the time loop is running.
-  const auto start = std::chrono::steady_clock::now();
-  while (lines("interrupted/history.csv") < 51 &&
-         std::chrono::steady_clock::now() - start < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  kill(child, SIGTERM);
-  int status = 0;
-  waitpid(child, &status, 0);
-  std::cout << "exit status "
-            << (WIFEXITED(status) ? std::to_string(WEXITSTATUS(status))
-                                  : "none (killed by the signal)")
-            << std::endl;
-  const std::string summary =
-    test_tools::file_content("interrupted/summary.json");
-  const auto has = [&](const std::string &text) {
-    return summary.find(text) != std::string::npos ? "yes" : "no";
-  };
-  std::cout << "summary: not completed " << has("\"completed\": false")
-            << ", stop reason SIGTERM " << has("\"stop_reason\": \"SIGTERM\"")
-            << std::endl;
-  const std::string message =
-    test_tools::file_content("interrupted-stderr.txt");
-  std::cout << "one line on stderr that says how to resume: "
-            << (std::count(message.begin(), message.end(), '\n') == 1 &&
-                    message.find("stopped by SIGTERM") != std::string::npos &&
-                    message.find("restart/resume=true") != std::string::npos
-                  ? "yes"
-                  : "no")
-            << std::endl;
-  const std::size_t steps_before = lines("interrupted/history.csv") - 1;
-  std::cout << "stopped before the end: " << (steps_before < 200 ? "yes" : "no")
-            << std::endl;
+      return test_tools::run_application(arguments("interrupted"), &child_log);
+    },
+    "interrupted",
+    51,
+    "uninterrupted");
 
   const int resumed = test_tools::run_application(
     arguments("interrupted", {"--set", "restart/resume=true"}), &log);
