@@ -172,15 +172,16 @@ namespace surfin
             geometry.edge_index[edge_key(a, b)] = geometry.edges.size();
             geometry.edges.push_back(edge);
             for (const unsigned int p : {a, b})
-              if (geometry.local.emplace(p, frames.points.size()).second)
-                {
-                  frames.points.push_back(p);
-                  frames.normal.emplace_back();
-                  frames.height.push_back(std::numeric_limits<double>::max());
-                }
-            for (const unsigned int p : {a, b})
               {
-                const unsigned int i = geometry.local[p];
+                const auto [it, inserted] =
+                  geometry.local.emplace(p, frames.points.size());
+                if (inserted)
+                  {
+                    frames.points.push_back(p);
+                    frames.normal.emplace_back();
+                    frames.height.push_back(std::numeric_limits<double>::max());
+                  }
+                const unsigned int i = it->second;
                 frames.normal[i] += edge.normal;
                 frames.height[i] = std::min(frames.height[i], edge.height);
               }
