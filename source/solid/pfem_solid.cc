@@ -8,6 +8,7 @@
 
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
+#include <surfin/remeshing/boundary_refinement.h>
 #include <surfin/remeshing/contact_mesh.h>
 #include <surfin/remeshing/periodic_sides.h>
 #include <surfin/solid/inexact_newton.h>
@@ -415,11 +416,25 @@ namespace surfin
             reaction_points.push_back(p);
         }
 
+      // The reused LU factors belong to another sparsity pattern when the
+      // contact couplings changed.
+      if (contact && !contact_mesh_current && rebuild_contact_mesh())
+        tangent_lu_valid = false;
+
       // TRI6: mid-edge dofs of boundary edges whose end points both carry a
-      // prescribed condition are tied to the edge midpoint, (4.1).
+      // prescribed condition are tied to the edge midpoint, (4.1). So are
+      // those of edges between two nodes of the contact mesh: the contact
+      // elements act on the corners only (as the thesis' TRI6), and a
+      // mid-edge node free between them would sink into the other body
+      // (the contact patch test then carries 4 % less, and not uniformly).
       midpoint_constraints.clear();
       if (parameters.element == ElementType::tri6)
         {
+          std::vector<bool> in_contact_mesh(cloud.size(), false);
+          if (contact)
+            for (const auto &cell : contact->contact_mesh().cells)
+              for (const unsigned int p : cell.nodes)
+                in_contact_mesh[p] = true;
           std::vector<global_dof_index> face_dofs(fe->n_dofs_per_face());
           const unsigned int vertex_face_dofs = 2 * fe->n_dofs_per_vertex();
           for (const auto &cell : dof_handler.active_cell_iterators())
@@ -438,7 +453,8 @@ namespace surfin
                           (cloud.boundary_tags[p] &
                            (Scene::left | Scene::right)));
                 };
-                if (!prescribed(a) || !prescribed(b))
+                if (!(prescribed(a) && prescribed(b)) &&
+                    !(in_contact_mesh[a] && in_contact_mesh[b]))
                   continue;
                 face->get_dof_indices(face_dofs);
                 for (unsigned int i = vertex_face_dofs; i < face_dofs.size();
@@ -458,14 +474,10 @@ namespace surfin
           fe->system_to_component_index(k % dofs_per_cell).first < 2;
 
       make_constraints(state->time);
-      // The reused LU factors belong to another sparsity pattern when the
-      // contact couplings changed.
-      if (contact && !contact_mesh_current && rebuild_contact_mesh())
-        tangent_lu_valid = false;
+      // Contact elements couple the points of their triangle and of their
+      // base cell (TRI6: the corners only, as the thesis).
       if (vertex_dofs_only())
         {
-          // Contact elements (never with TRI6) couple the points of their
-          // triangle and of their base cell.
           std::vector<std::array<unsigned int, 3>> coupled = cells;
           if (contact)
             for (const auto &triangle : contact->coupling_triangles())
@@ -481,6 +493,18 @@ namespace surfin
         {
           DynamicSparsityPattern dsp(n_dofs);
           DoFTools::make_sparsity_pattern(dof_handler, dsp, constraints, false);
+          if (contact)
+            {
+              std::vector<global_dof_index> dofs;
+              for (const auto &triangle : contact->coupling_triangles())
+                {
+                  dofs.clear();
+                  for (const unsigned int p : triangle)
+                    for (unsigned int c = 0; c < n_components; ++c)
+                      dofs.push_back(point_dofs[p][c]);
+                  constraints.add_entries_local_to_global(dofs, dsp, false);
+                }
+            }
           sparsity_pattern.copy_from(dsp);
         }
       system_matrix.reinit(sparsity_pattern);
@@ -1369,14 +1393,17 @@ namespace surfin
                       ++statistics.n_separated_cells;
                     return factor;
                   };
-                mesh = remeshing::generate_body_meshes(
-                  cdt_placements,
-                  cloud.group,
-                  constrained_edges,
-                  parameters.alpha_shape,
-                  cloud.d_avg,
-                  remeshing::MeshRegion::inside_constraints,
-                  alpha_scale);
+                mesh = remeshing::generate_body_meshes(cdt_placements,
+                                                       cloud.group,
+                                                       constrained_edges,
+                                                       parameters.alpha_shape,
+                                                       cloud.d_avg,
+                                                       parameters.mesh_region,
+                                                       alpha_scale);
+                if (parameters.boundary_refinement)
+                  statistics.n_refined_cells =
+                    remeshing::remove_cells_outside_previous_boundary(
+                      cdt_placements, constrained_edges, mesh);
               }
             catch (const std::exception &error)
               {

@@ -186,6 +186,29 @@ namespace surfin
 
       prm.enter_subsection("remeshing");
       remeshing::AlphaShapeParameters::declare_parameters(prm);
+      prm.declare_entry(
+        "region",
+        "inside previous boundary",
+        Patterns::Selection("inside previous boundary|convex hull"),
+        "The triangles of each body's constrained Delaunay triangulation "
+        "that the alpha test sees: those inside the body's previous "
+        "boundary (its edges are the constraints; a body cannot grow into "
+        "the space around it, and where the step pushed two of its sides "
+        "into each other the overlap is material), or every triangle of "
+        "the convex hull, as in the thesis (4.3, step 4), where only the "
+        "alpha test and the boundary refinement keep the body from "
+        "filling its concave parts.");
+      prm.declare_entry(
+        "boundary refinement",
+        "true",
+        Patterns::Bool(),
+        "Remove, after the alpha test, the triangles whose corners all lie "
+        "on the previous boundary and that lie outside it by Algorithm 2 "
+        "of section 4.3.2 (a corner behind the centroid along its outward "
+        "normal, or an outward normal pointing into the triangle). Inside "
+        "the previous boundary there are none but at rough corners "
+        "(figure 4.19a), where it removes material; with region = convex "
+        "hull it removes the triangles across concave parts and gaps.");
       prm.enter_subsection("material separation");
       remeshing::MaterialSeparationParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -335,6 +358,10 @@ namespace surfin
 
       in_subsection(prm, "remeshing", [&]() {
         alpha_shape.parse_parameters(prm);
+        mesh_region         = prm.get("region") == "convex hull"
+                                ? remeshing::MeshRegion::convex_hull
+                                : remeshing::MeshRegion::inside_constraints;
+        boundary_refinement = prm.get_bool("boundary refinement");
         in_subsection(prm, "material separation", [&]() {
           material_separation.parse_parameters(prm);
         });
@@ -355,10 +382,14 @@ namespace surfin
       in_subsection(prm, "transfer", [&]() { transfer.parse_parameters(prm); });
 
       contact.parse_parameters(prm);
-      require_parameter(!contact.enable || element != ElementType::tri6,
+      // FEM with TRI6 is total Lagrangian on the initial mesh, while the
+      // contact elements are spanned on the previous placements.
+      require_parameter(!contact.enable || element != ElementType::tri6 ||
+                          remesh,
                         "contact/enable",
-                        "is true, but contact works with the elements TRI3 "
-                        "and P1P1 only so far (discretisation/element)");
+                        "is true, but contact with TRI6 needs "
+                        "discretisation/method = PFEM (TRI6 FEM is total "
+                        "Lagrangian on the initial mesh)");
 
       in_subsection(prm, "output", [&]() {
         output_directory = prm.get("directory");

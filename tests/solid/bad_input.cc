@@ -108,11 +108,11 @@ main()
             "alpha_stab_negative.prm",
             contact_blocks + "subsection contact\n  set enable = true\n"
                              "  set alpha stab = -0.01\nend\n");
-  case_with("contact with TRI6",
+  case_with("contact with TRI6 FEM",
             "contact_tri6.prm",
             contact_blocks + "subsection contact\n  set enable = true\nend\n"
                              "subsection discretisation\n"
-                             "  set element = TRI6\nend\n");
+                             "  set element = TRI6\n  set method = FEM\nend\n");
   case_with("material separation with FEM",
             "separation_fem.prm",
             base + "subsection discretisation\n  set method = FEM\nend\n"

@@ -8,8 +8,9 @@
 // contact forces on each body's surface; a and p0 come from a least-squares
 // fit of p^2 = p0^2 - (p0/a)^2 x^2 over |x| < 0.9 a. Asked: a and p0 within
 // 3 %, the profile within 5 % (relative L2 over |x| < 0.9 a), in FEM and in
-// PFEM mode, and with the whole roller instead of the half model; and the
-// contact forces on the two bodies balance.
+// PFEM mode (TRI3, P1P1; TRI6 in PFEM, with the contact on its corners), and
+// with the whole roller instead of the half model; and the contact forces on
+// the two bodies balance.
 #include "solid_test_tools.h"
 
 #include <tuple>
@@ -32,6 +33,7 @@ main()
          {"TRI3", "FEM", false},
          {"TRI3", "PFEM", false},
          {"P1P1", "FEM", false},
+         {"TRI6", "PFEM", false},
          {"TRI3", "FEM", true}})
     {
       // The full model (no symmetry line) with the load of the half one.

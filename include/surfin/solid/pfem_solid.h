@@ -65,7 +65,13 @@ namespace surfin
       unsigned int gmres_iterations      = 10;
       double       gmres_tolerance       = 1e-10;
       // Remeshing and transfer.
-      remeshing::AlphaShapeParameters         alpha_shape;
+      remeshing::AlphaShapeParameters alpha_shape;
+      /// The candidates of each body's CDT: the triangles inside its
+      /// previous boundary, or the whole convex hull (the thesis' CDT).
+      remeshing::MeshRegion mesh_region =
+        remeshing::MeshRegion::inside_constraints;
+      /// Boundary refinement (4.3.2, Algorithm 2) after the alpha shape.
+      bool                                    boundary_refinement = true;
       remeshing::MaterialSeparationParameters material_separation;
       remeshing::PointAdaptivityParameters    point_adaptivity;
       transfer::TransferParameters            transfer;
@@ -393,6 +399,8 @@ namespace surfin
         /// Cells that the plain alpha test keeps and the reduced alpha of
         /// the material separation removes (4.3.3).
         unsigned int n_separated_cells = 0;
+        /// Cells the boundary refinement removes (4.3.2).
+        unsigned int n_refined_cells = 0;
       };
       RemeshStatistics
       remesh();
