@@ -1,20 +1,23 @@
 #!/usr/bin/python3
 """Stability map of the asperity scene (thesis 4.5.2): the contact
-stabilisation alpha_stab of (4.41) from 1e-3 to 1, for each element that can
-run contact (TRI3, P1P1) and two state transfers (CPM, BTM-ISO2), on a
-shortened scene (seeds of 1 mm, 600 ms = 2.4 mm of top displacement: contact
-closure and the plastic plateau). Per run: whether it reached its end, the
+stabilisation alpha_stab of (4.41) from 1e-5 to 100 (far enough to look for
+where the method fails), for TRI3, P1P1 and TRI6 with the closest-point
+transfer CPM and P1P1 with BTM-ISO2 too, on a shortened scene (seeds of 1 mm,
+600 ms = 2.4 mm of top displacement: contact closure and the plastic
+plateau). Per run: whether it reached its end, the
 largest penetration of an active contact element over all outputs (relative
 to the seed size), Newton iterations per step, rollbacks, and the peak
 horizontal reaction. Writes doc/benchmarks/asperity_stability_map.md and .png.
 
 Usage: asperity_stability_map.py [--binary build/bin/asperity_shearing] [--jobs 2]
+                                 [--folder DIR]
 Build in Release first (contrib/build.sh)."""
 import argparse
 import csv
 import glob
 import json
 import os
+import signal
 import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -27,12 +30,12 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
-ALPHAS = [1e-3, 1e-2, 1e-1, 1.0]
-COLUMNS = [("TRI3", "CPM"), ("TRI3", "BTM-ISO2"), ("P1P1", "CPM"), ("P1P1", "BTM-ISO2")]
+ALPHAS = [1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0, 10.0, 100.0]
+COLUMNS = [("TRI3", "CPM"), ("P1P1", "CPM"), ("P1P1", "BTM-ISO2"), ("TRI6", "CPM")]
 SEED = 1.0
 
 
-def run(binary, alpha, element, transfer, folder):
+def run(binary, alpha, element, transfer, folder, time_limit):
     args = [binary, SCENE, "--output", folder,
             "--set", f"asperity pair/seed size={SEED}",
             "--set", "asperity pair/top displacement=2.4", "--set", "time/end time=600",
@@ -40,7 +43,17 @@ def run(binary, alpha, element, transfer, folder):
             "--set", f"discretisation/element={element}", "--set", f"transfer/method={transfer}",
             "--set", "output/vtu every=0", "--set", "output/print timing=false"]
     env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    subprocess.run(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # A run of an earlier invocation with the same --folder is taken as it is.
+    if not os.path.exists(os.path.join(folder, "summary.json")):
+        process = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.DEVNULL)
+        try:
+            process.wait(timeout=time_limit)
+        except subprocess.TimeoutExpired:
+            # A run whose dt collapsed crawls on for hours: stopped, it
+            # writes its summary (stop reason SIGTERM) and counts as failed.
+            process.send_signal(signal.SIGTERM)
+            process.wait()
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     penetration = 0.0
@@ -50,8 +63,9 @@ def run(binary, alpha, element, transfer, folder):
                 if int(row["status"]) > 0:
                     penetration = max(penetration, -float(row["normal_gap"]))
     with open(os.path.join(folder, "history.csv")) as f:
-        peak = max(float(r["reaction_force_x"]) for r in csv.DictReader(f))
+        peak = max((float(r["reaction_force_x"]) for r in csv.DictReader(f)), default=0.0)
     return {"completed": summary["completed"], "end": summary["final_time"],
+            "stopped": summary["stop_reason"] == "SIGTERM",
             "penetration": penetration / SEED,
             "newton": summary["newton_iterations"] / max(summary["steps"], 1),
             "rollbacks": summary["rollbacks"], "peak": peak}
@@ -61,15 +75,20 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/asperity_shearing"))
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--time-limit", type=float, default=300.0,
+                        help="wall time (s) after which a run is stopped and counts as failed")
+    parser.add_argument("--folder", help="where the runs go (default: a new temporary folder); "
+                        "runs already there are not repeated, so an interrupted map can be finished")
     options = parser.parse_args()
-    tmp = tempfile.mkdtemp()
+    tmp = options.folder or tempfile.mkdtemp()
     cases = [(a, e, t) for a in ALPHAS for (e, t) in COLUMNS]
     with ThreadPoolExecutor(options.jobs) as pool:
         results = list(pool.map(
-            lambda c: run(options.binary, *c, os.path.join(tmp, f"{c[0]}-{c[1]}-{c[2]}")), cases))
+            lambda c: run(options.binary, *c, os.path.join(tmp, f"{c[0]}-{c[1]}-{c[2]}"),
+                          options.time_limit), cases))
     table = {c: r for c, r in zip(cases, results)}
 
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = plt.subplots(figsize=(8, 8))
     grid = np.array([[max(table[(a, e, t)]["penetration"], 1e-8) for (e, t) in COLUMNS] for a in ALPHAS])
     image = ax.imshow(np.log10(grid), cmap="viridis", aspect="auto")
     fig.colorbar(image, label="log10(largest penetration / seed)")
@@ -77,7 +96,7 @@ def main():
         for j, (e, t) in enumerate(COLUMNS):
             r = table[(a, e, t)]
             text = (f"{r['newton']:.1f} it/step\n{r['rollbacks']} rollbacks" if r["completed"]
-                    else f"FAILED at {r['end']:g} ms")
+                    else f"{'STOPPED' if r['stopped'] else 'FAILED'} at {r['end']:.0f} ms")
             ax.text(j, i, text, ha="center", va="center", fontsize=7,
                     color="white" if r["completed"] else "red")
     ax.set_xticks(range(len(COLUMNS)), [f"{e}\n{t}" for e, t in COLUMNS])
@@ -92,11 +111,15 @@ def main():
                   "`contrib/benchmarks/asperity_stability_map.py`: `asperity_shearing.prm` with seeds "
                   "of 1 mm, 600 ms (2.4 mm of top displacement: contact closure and the plastic "
                   "plateau), mu = 0. Penetration: the largest -g_N of an active contact element "
-                  "over all outputs, over the seed size.\n\n"
+                  "over all outputs, over the seed size. A run still going after "
+                  f"{options.time_limit:g} s of wall time (one core) is stopped and counts as failed: its "
+                  "dt has collapsed.\n\n"
                   "| alpha_stab | element | transfer | reached 600 ms | penetration / seed | "
                   "Newton per step | rollbacks | peak F_x (N/mm) |\n|---|---|---|---|---|---|---|---|\n")
         for (a, e, t), r in table.items():
-            out.write(f"| {a:g} | {e} | {t} | {'yes' if r['completed'] else 'no, ' + format(r['end'], 'g') + ' ms'} | "
+            reached = ("yes" if r["completed"] else f"no, {r['end']:.0f} ms"
+                       + (" (stopped by the time limit)" if r["stopped"] else ""))
+            out.write(f"| {a:g} | {e} | {t} | {reached} | "
                       f"{r['penetration']:.2e} | {r['newton']:.2f} | {r['rollbacks']} | {r['peak']:.0f} |\n")
         out.write("\n![stability map](asperity_stability_map.png)\n")
     print("wrote doc/benchmarks/asperity_stability_map.md")
