@@ -22,7 +22,6 @@
 
 #include "remeshing_test_tools.h"
 
-#include <algorithm>
 #include <iostream>
 
 using namespace surfin::remeshing;
@@ -134,31 +133,23 @@ main()
     std::vector<Point2>       X;
     std::vector<unsigned int> body;
     Mesh                      mesh;
-    remeshing_tests::add_block(X, body, mesh, 0.0, 0.0, 1.0, 10, 0);
-    const unsigned int first_upper = X.size();
-    remeshing_tests::add_block(X, body, mesh, 0.0, 1.001, 1.0, 11, 0);
-    canonicalize(mesh, X);
-    extract_boundary(mesh);
+    const unsigned int        first_upper =
+      remeshing_tests::two_blocks_of_one_body(X, body, mesh);
     AlphaShapeParameters alpha;
-    alpha.alpha        = 1.2;
-    alpha.l_char       = 0.1;
-    const auto joining = [&](const Mesh &m) {
-      return std::count_if(m.cells.begin(), m.cells.end(), [&](const auto &c) {
-        const auto upper = std::count_if(c.begin(), c.end(), [&](auto p) {
-          return p >= first_upper;
-        });
-        return upper > 0 && upper < 3;
-      });
-    };
+    alpha.alpha       = 1.2;
+    alpha.l_char      = 0.1;
     const auto report = [&](const std::string &name, const MeshRegion region) {
       Mesh m =
         generate_alpha_shape_mesh(X, mesh.boundary_edges, alpha, {}, region);
-      std::cout << name << ": " << m.cells.size() << " cells, " << joining(m)
+      std::cout << name << ": " << m.cells.size() << " cells, "
+                << remeshing_tests::n_cells_joining(m, first_upper)
                 << " join the blocks; refined: "
                 << remove_cells_outside_previous_boundary(X,
                                                           mesh.boundary_edges,
                                                           m)
-                << " removed, " << joining(m) << " join them" << std::endl;
+                << " removed, "
+                << remeshing_tests::n_cells_joining(m, first_upper)
+                << " join them" << std::endl;
     };
     report("1 % of an element apart, convex hull", MeshRegion::convex_hull);
     report("1 % of an element apart, inside the previous boundary",

@@ -59,6 +59,39 @@ namespace remeshing_tests
       }
   }
 
+  /// One body of two blocks, the upper one 1 % of an element above the
+  /// lower one: [0, 1]^2 on 10 x 10 cells and [0, 1] x [1.001, 2.001] on
+  /// 11 x 11, with their canonical mesh and boundary. Returns the index of
+  /// the upper block's first point.
+  inline unsigned int
+  two_blocks_of_one_body(std::vector<surfin::remeshing::Point2> &X,
+                         std::vector<unsigned int>              &body,
+                         surfin::remeshing::Mesh                &mesh)
+  {
+    add_block(X, body, mesh, 0.0, 0.0, 1.0, 10, 0);
+    const unsigned int first_upper = X.size();
+    add_block(X, body, mesh, 0.0, 1.001, 1.0, 11, 0);
+    surfin::remeshing::canonicalize(mesh, X);
+    surfin::remeshing::extract_boundary(mesh);
+    return first_upper;
+  }
+
+  /// The cells of @p mesh with points below and from @p first_upper on.
+  inline unsigned int
+  n_cells_joining(const surfin::remeshing::Mesh &mesh,
+                  const unsigned int             first_upper)
+  {
+    unsigned int joining = 0;
+    for (const auto &cell : mesh.cells)
+      {
+        unsigned int upper = 0;
+        for (const unsigned int p : cell)
+          upper += p >= first_upper ? 1 : 0;
+        joining += upper > 0 && upper < 3 ? 1 : 0;
+      }
+    return joining;
+  }
+
   /// Boundary loops as "a->b ..." with " |" between loops.
   inline void
   print_boundary(const std::vector<std::array<unsigned int, 2>> &edges,

@@ -38,22 +38,14 @@ namespace
     alpha.l_char = 0.1;
     try
       {
-        const Mesh   mesh    = generate_body_meshes(placements,
+        const Mesh mesh = generate_body_meshes(placements,
                                                body,
                                                boundary,
                                                alpha,
                                                {},
                                                MeshRegion::inside_constraints);
-        unsigned int joining = 0;
-        for (const auto &cell : mesh.cells)
-          {
-            const auto upper =
-              std::count_if(cell.begin(), cell.end(), [&](unsigned int p) {
-                return p >= first_upper;
-              });
-            joining += upper > 0 && upper < 3 ? 1 : 0;
-          }
-        std::cout << title << ": " << mesh.cells.size() << " cells, " << joining
+        std::cout << title << ": " << mesh.cells.size() << " cells, "
+                  << remeshing_tests::n_cells_joining(mesh, first_upper)
                   << " of them join the blocks" << std::endl;
       }
     catch (const std::exception &)
@@ -69,11 +61,8 @@ main()
   std::vector<Point2>       X;
   std::vector<unsigned int> body;
   Mesh                      mesh;
-  remeshing_tests::add_block(X, body, mesh, 0.0, 0.0, 1.0, 10, 0);
-  const unsigned int first_upper = X.size();
-  remeshing_tests::add_block(X, body, mesh, 0.0, 1.001, 1.0, 11, 0);
-  canonicalize(mesh, X);
-  extract_boundary(mesh);
+  const unsigned int        first_upper =
+    remeshing_tests::two_blocks_of_one_body(X, body, mesh);
 
   ContactMeshParameters parameters;
   parameters.self_contact   = true;
