@@ -1401,9 +1401,8 @@ namespace surfin
                                                        parameters.mesh_region,
                                                        alpha_scale);
                 if (parameters.boundary_refinement)
-                  statistics.n_refined_cells =
-                    remeshing::remove_cells_outside_previous_boundary(
-                      cdt_placements, constrained_edges, mesh);
+                  remeshing::remove_cells_outside_previous_boundary(
+                    cdt_placements, constrained_edges, mesh);
               }
             catch (const std::exception &error)
               {

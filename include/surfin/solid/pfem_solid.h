@@ -399,8 +399,6 @@ namespace surfin
         /// Cells that the plain alpha test keeps and the reduced alpha of
         /// the material separation removes (4.3.3).
         unsigned int n_separated_cells = 0;
-        /// Cells the boundary refinement removes (4.3.2).
-        unsigned int n_refined_cells = 0;
       };
       RemeshStatistics
       remesh();
