@@ -1,5 +1,3 @@
-#include <deal.II/lac/full_matrix.h>
-
 #include <surfin/base/input_error.h>
 #include <surfin/materials/j2_plasticity.h>
 
@@ -32,58 +30,44 @@ namespace surfin
         return T - (trace(T) / 3.0) * identity();
       }
 
-      /// The unit tensor e_k (x) e_L of component 3 k + L.
-      Tensor2
-      unit(const unsigned int component)
-      {
-        Tensor2 E;
-        E[component / 3][component % 3] = 1.0;
-        return E;
-      }
-
-
       /**
        * Solve A X = B in place (B becomes X) by Gaussian elimination with
        * partial pivoting; a (numerically) singular A is a failed return
-       * map, not an abort.
+       * map, not an abort. Fixed sizes on the stack: the return map runs
+       * at every plastic quadrature point in every Newton iteration.
        */
+      template <std::size_t n, std::size_t n_rhs>
       void
-      solve_in_place(dealii::FullMatrix<double> &A,
-                     dealii::FullMatrix<double> &B)
+      solve_in_place(std::array<std::array<double, n>, n>     &A,
+                     std::array<std::array<double, n_rhs>, n> &B)
       {
-        const unsigned int n = A.m();
         for (unsigned int c = 0; c < n; ++c)
           {
             unsigned int pivot = c;
             for (unsigned int r = c + 1; r < n; ++r)
-              if (std::abs(A(r, c)) > std::abs(A(pivot, c)))
+              if (std::abs(A[r][c]) > std::abs(A[pivot][c]))
                 pivot = r;
-            if (!(std::abs(A(pivot, c)) > 1e-300))
+            if (!(std::abs(A[pivot][c]) > 1e-300))
               throw ReturnMappingFailure(
                 "the Jacobian of the J2 return map is singular");
-            if (pivot != c)
-              {
-                for (unsigned int j = 0; j < n; ++j)
-                  std::swap(A(c, j), A(pivot, j));
-                for (unsigned int j = 0; j < B.n(); ++j)
-                  std::swap(B(c, j), B(pivot, j));
-              }
+            std::swap(A[c], A[pivot]);
+            std::swap(B[c], B[pivot]);
             for (unsigned int r = c + 1; r < n; ++r)
               {
-                const double factor = A(r, c) / A(c, c);
+                const double factor = A[r][c] / A[c][c];
                 for (unsigned int j = c; j < n; ++j)
-                  A(r, j) -= factor * A(c, j);
-                for (unsigned int j = 0; j < B.n(); ++j)
-                  B(r, j) -= factor * B(c, j);
+                  A[r][j] -= factor * A[c][j];
+                for (unsigned int j = 0; j < n_rhs; ++j)
+                  B[r][j] -= factor * B[c][j];
               }
           }
         for (unsigned int c = n; c-- > 0;)
-          for (unsigned int j = 0; j < B.n(); ++j)
+          for (unsigned int j = 0; j < n_rhs; ++j)
             {
-              double value = B(c, j);
+              double value = B[c][j];
               for (unsigned int k = c + 1; k < n; ++k)
-                value -= A(c, k) * B(k, j);
-              B(c, j) = value / A(c, c);
+                value -= A[c][k] * B[k][j];
+              B[c][j] = value / A[c][c];
             }
       }
     } // namespace
@@ -245,26 +229,91 @@ namespace surfin
     }
 
 
-    Tensor2
-    J2Plasticity::mandel_stress_derivative(const Tensor2 &C_e,
-                                           const Tensor2 &dC_e) const
+    J2Plasticity::StressCoefficients
+    J2Plasticity::stress_coefficients(const double J_e, const double I_1) const
     {
-      // d det C = det C tr(C^{-1} dC).
-      const double det_C          = determinant(C_e);
-      const double trace_inv_dC_e = trace(invert(C_e) * dC_e);
+      StressCoefficients k;
       if (energy_type == ElasticEnergy::neo_hooke)
-        // (4.62): M = mu C_e + (lambda (J_e^2 - 1) / 2 - mu) I.
-        return mu * dC_e + (0.5 * lambda * det_C * trace_inv_dC_e) * identity();
-      // (3.24): M = c C_e + (K (J_e - 1) J_e - c tr C_e / 3) I,
-      // c = mu J_e^{-2/3}.
-      const double J_e  = std::sqrt(det_C);
-      const double dJ_e = 0.5 * J_e * trace_inv_dC_e;
-      const double c    = mu / std::cbrt(J_e * J_e);
-      const double dc   = -2.0 / 3.0 * c * dJ_e / J_e;
-      return dc * C_e + c * dC_e +
-             (kappa * (2.0 * J_e - 1.0) * dJ_e - dc * trace(C_e) / 3.0 -
-              c * trace(dC_e) / 3.0) *
-               identity();
+        {
+          // (4.62): M = mu C_e + (lambda (J_e^2 - 1) / 2 - mu) I.
+          k.a   = mu;
+          k.b   = 0.5 * lambda * (J_e * J_e - 1.0) - mu;
+          k.b_J = lambda * J_e;
+          return k;
+        }
+      // (3.24): M = c C_e + (K (J_e - 1) J_e - c I_1 / 3) I, c = mu
+      // J_e^{-2/3}.
+      k.a   = mu / std::cbrt(J_e * J_e);
+      k.a_J = -2.0 / 3.0 * k.a / J_e;
+      k.b   = kappa * (J_e - 1.0) * J_e - k.a * I_1 / 3.0;
+      k.b_J = kappa * (2.0 * J_e - 1.0) - k.a_J * I_1 / 3.0;
+      k.b_I = -k.a / 3.0;
+      return k;
+    }
+
+
+    void
+    J2Plasticity::principal_mandel_stress(
+      const std::array<double, 3>          &eps,
+      std::array<double, 3>                &tau,
+      std::array<std::array<double, 3>, 3> *dtau_deps) const
+    {
+      // C_e = diag(exp(2 eps_a)): J_e = exp(sum eps_a), dJ_e/d eps_b = J_e,
+      // dC_e,a/d eps_b = 2 C_e,a delta_ab.
+      std::array<double, 3> C;
+      double                I_1 = 0.0;
+      for (unsigned int a = 0; a < 3; ++a)
+        {
+          C[a] = std::exp(2.0 * eps[a]);
+          I_1 += C[a];
+        }
+      const double J_e = std::exp(eps[0] + eps[1] + eps[2]);
+      const auto   k   = stress_coefficients(J_e, I_1);
+      for (unsigned int a = 0; a < 3; ++a)
+        tau[a] = k.a * C[a] + k.b;
+      if (dtau_deps)
+        for (unsigned int b = 0; b < 3; ++b)
+          {
+            const double da = k.a_J * J_e + 2.0 * k.a_I * C[b];
+            const double db = k.b_J * J_e + 2.0 * k.b_I * C[b];
+            for (unsigned int a = 0; a < 3; ++a)
+              (*dtau_deps)[a][b] =
+                da * C[a] + db + (a == b ? 2.0 * k.a * C[b] : 0.0);
+          }
+    }
+
+
+    void
+    J2Plasticity::elastic_response(const Tensor2 &F,
+                                   const Tensor2 &G,
+                                   const Tensor2 &F_e,
+                                   Tensor2       &P,
+                                   Tensor<4, 3>  *A) const
+    {
+      // With M = a C_e + b I and F_e^{-T} C_e = F_e, (4.63) is
+      //   P = F_e^{-T} M G^T = a X + b Y,  X = F C_p^{-1}, Y = F^{-T},
+      // (G = F_p^{-1}, C_p^{-1} = G G^T), and at fixed F_p
+      //   dJ_e/dF = J_e Y, dI_1/dF = 2 X, dX_iJ/dF_mk = delta_im C_p^-1_kJ,
+      //   dY_iJ/dF_mk = -Y_ik Y_mJ.
+      const double J_e = determinant(F_e);
+      if (!(J_e > 0.0))
+        throw std::domain_error("det F_e <= 0");
+      const auto    k = stress_coefficients(J_e, scalar_product(F_e, F_e));
+      const Tensor2 C_p_inv = G * transpose(G);
+      const Tensor2 X       = F * C_p_inv;
+      const Tensor2 Y       = transpose(invert(F));
+      P                     = k.a * X + k.b * Y;
+      if (!A)
+        return;
+      const Tensor2 dA = (k.a_J * J_e) * Y + (2.0 * k.a_I) * X;
+      const Tensor2 dB = (k.b_J * J_e) * Y + (2.0 * k.b_I) * X;
+      for (unsigned int i = 0; i < 3; ++i)
+        for (unsigned int J = 0; J < 3; ++J)
+          for (unsigned int m = 0; m < 3; ++m)
+            for (unsigned int n = 0; n < 3; ++n)
+              (*A)[i][J][m][n] = X[i][J] * dA[m][n] + Y[i][J] * dB[m][n] +
+                                 (i == m ? k.a * C_p_inv[n][J] : 0.0) -
+                                 k.b * Y[i][n] * Y[m][J];
     }
 
 
@@ -272,41 +321,21 @@ namespace surfin
     J2Plasticity::piola_stress(const Tensor2      &F,
                                const PlasticState &state) const
     {
-      const Tensor2 F_p_inv = invert(state.F_p);
-      const Tensor2 F_e     = F * F_p_inv;
-      if (!(determinant(F_e) > 0.0))
-        throw std::domain_error("det F_e <= 0");
-      return transpose(invert(F_e)) * mandel_stress(transpose(F_e) * F_e) *
-             transpose(F_p_inv);
+      const Tensor2 G = invert(state.F_p);
+      Tensor2       P;
+      elastic_response(F, G, F * G, P, nullptr);
+      return P;
     }
 
 
-    void
-    J2Plasticity::elastic_stress_and_tangent(const Tensor2 &F,
-                                             const Tensor2 &F_p,
-                                             Tensor2       &P,
-                                             Tensor<4, 3>  &A) const
+    double
+    J2Plasticity::yield_function(const Tensor2 &F_e, const double eps_p) const
     {
-      // P = F_e^{-T} M F_p^{-T} (4.63) and its derivative along dF at fixed
-      // F_p.
-      const Tensor2 G         = invert(F_p);
-      const Tensor2 F_e       = F * G;
-      const Tensor2 F_e_inv_T = transpose(invert(F_e));
-      const Tensor2 C_e       = transpose(F_e) * F_e;
-      const Tensor2 M         = mandel_stress(C_e);
-      P                       = F_e_inv_T * M * transpose(G);
-      for (unsigned int kL = 0; kL < 9; ++kL)
-        {
-          const Tensor2 dF_e = unit(kL) * G;
-          const Tensor2 dC_e = transpose(dF_e) * F_e + transpose(F_e) * dF_e;
-          const Tensor2 dM   = mandel_stress_derivative(C_e, dC_e);
-          const Tensor2 dF_e_inv_T = -F_e_inv_T * transpose(dF_e) * F_e_inv_T;
-          const Tensor2 dP =
-            dF_e_inv_T * M * transpose(G) + F_e_inv_T * dM * transpose(G);
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int J = 0; J < 3; ++J)
-              A[i][J][kL / 3][kL % 3] = dP[i][J];
-        }
+      // dev M = a dev C_e.
+      const Tensor2 C_e = transpose(F_e) * F_e;
+      const auto    k   = stress_coefficients(determinant(F_e), trace(C_e));
+      return sqrt_3_2 * k.a * deviator(C_e).norm() -
+             hardening_law.yield_stress(eps_p);
     }
 
 
@@ -314,9 +343,7 @@ namespace surfin
     J2Plasticity::yield_function(const Tensor2      &F,
                                  const PlasticState &state) const
     {
-      const Tensor2 F_e = F * invert(state.F_p);
-      return sqrt_3_2 * deviator(mandel_stress(transpose(F_e) * F_e)).norm() -
-             hardening_law.yield_stress(state.eps_p);
+      return yield_function(F * invert(state.F_p), state.eps_p);
     }
 
 
@@ -350,46 +377,55 @@ namespace surfin
         x[a] = mean_trial + dev_trial[a] * yield_strain / dev_trial_norm;
       x[3] = (dev_trial_norm - yield_strain) / sqrt_3_2;
 
+      using Jacobian = std::array<std::array<double, 4>, 4>;
       // Residual, and if @p jacobian is not null dR/dx.
       PrincipalReturn result;
       const auto      evaluate = [&](const std::array<double, 4> &y,
-                                dealii::FullMatrix<double>  *jacobian) {
-        Tensor2 C_e;
+                                Jacobian                    *jacobian) {
+        std::array<double, 3>                tau;
+        std::array<std::array<double, 3>, 3> dtau;
+        principal_mandel_stress({{y[0], y[1], y[2]}},
+                                tau,
+                                jacobian ? &dtau : nullptr);
+        const double          mean_tau = (tau[0] + tau[1] + tau[2]) / 3.0;
+        std::array<double, 3> s;
+        double                s_norm = 0.0;
         for (unsigned int a = 0; a < 3; ++a)
-          C_e[a][a] = std::exp(2.0 * y[a]);
-        const Tensor2 s      = deviator(mandel_stress(C_e));
-        double        s_norm = 0.0;
-        for (unsigned int a = 0; a < 3; ++a)
-          s_norm += s[a][a] * s[a][a];
+          {
+            s[a] = tau[a] - mean_tau;
+            s_norm += s[a] * s[a];
+          }
         s_norm = std::sqrt(s_norm);
         for (unsigned int a = 0; a < 3; ++a)
-          result.direction[a] = s[a][a] / s_norm;
+          result.direction[a] = s[a] / s_norm;
         const double          eps_p = eps_p_old + y[3];
         std::array<double, 4> R;
         for (unsigned int a = 0; a < 3; ++a)
           R[a] = y[a] - eps_trial[a] + sqrt_3_2 * y[3] * result.direction[a];
         R[3] = (sqrt_3_2 * s_norm - hardening_law.yield_stress(eps_p)) / mu;
         if (jacobian)
-          for (unsigned int b = 0; b < 3; ++b)
-            {
-              Tensor2 dC_e;
-              dC_e[b][b]       = 2.0 * C_e[b][b];
-              const Tensor2 ds = deviator(mandel_stress_derivative(C_e, dC_e));
-              double        n_ds = 0.0;
-              for (unsigned int c = 0; c < 3; ++c)
-                n_ds += result.direction[c] * ds[c][c];
-              for (unsigned int a = 0; a < 3; ++a)
-                (*jacobian)(a, b) = (a == b ? 1.0 : 0.0) +
-                                    sqrt_3_2 * y[3] *
-                                      (ds[a][a] - result.direction[a] * n_ds) /
-                                      s_norm;
-              (*jacobian)(3, b) = sqrt_3_2 * n_ds / mu;
-            }
-        if (jacobian)
           {
+            for (unsigned int b = 0; b < 3; ++b)
+              {
+                const double mean_dtau =
+                  (dtau[0][b] + dtau[1][b] + dtau[2][b]) / 3.0;
+                std::array<double, 3> ds;
+                double                n_ds = 0.0;
+                for (unsigned int c = 0; c < 3; ++c)
+                  {
+                    ds[c] = dtau[c][b] - mean_dtau;
+                    n_ds += result.direction[c] * ds[c];
+                  }
+                for (unsigned int a = 0; a < 3; ++a)
+                  (*jacobian)[a][b] = (a == b ? 1.0 : 0.0) +
+                                      sqrt_3_2 * y[3] *
+                                        (ds[a] - result.direction[a] * n_ds) /
+                                        s_norm;
+                (*jacobian)[3][b] = sqrt_3_2 * n_ds / mu;
+              }
             for (unsigned int a = 0; a < 3; ++a)
-              (*jacobian)(a, 3) = sqrt_3_2 * result.direction[a];
-            (*jacobian)(3, 3) = -hardening_law.hardening_slope(eps_p) / mu;
+              (*jacobian)[a][3] = sqrt_3_2 * result.direction[a];
+            (*jacobian)[3][3] = -hardening_law.hardening_slope(eps_p) / mu;
           }
         double norm = 0.0;
         for (const double r : R)
@@ -401,7 +437,7 @@ namespace surfin
       // converged at the round-off of eps_trial.
       const double tolerance =
         1e-14 * std::max(1.0, std::abs(mean_trial) + dev_trial_norm);
-      dealii::FullMatrix<double> jacobian(4, 4), correction(4, 1);
+      Jacobian jacobian;
       auto [R, norm] = evaluate(x, &jacobian);
       // The solution and, from the Jacobian at it, d eps / d eps_trial
       // (dR/d eps_trial = -I in the first three rows).
@@ -409,13 +445,13 @@ namespace surfin
         result.delta_eps = x[3];
         for (unsigned int a = 0; a < 3; ++a)
           result.strain[a] = x[a];
-        dealii::FullMatrix<double> d_x(4, 3);
+        std::array<std::array<double, 3>, 4> d_x{};
         for (unsigned int b = 0; b < 3; ++b)
-          d_x(b, b) = 1.0;
+          d_x[b][b] = 1.0;
         solve_in_place(jacobian, d_x);
         for (unsigned int a = 0; a < 3; ++a)
           for (unsigned int b = 0; b < 3; ++b)
-            result.strain_derivative[a][b] = d_x(a, b);
+            result.strain_derivative[a][b] = d_x[a][b];
         return result;
       };
       for (unsigned int iteration = 0; iteration < 30; ++iteration)
@@ -424,15 +460,17 @@ namespace surfin
             break;
           if (norm <= tolerance)
             return converged();
+          std::array<std::array<double, 1>, 4> correction;
           for (unsigned int i = 0; i < 4; ++i)
-            correction(i, 0) = -R[i];
-          solve_in_place(jacobian, correction);
+            correction[i][0] = -R[i];
+          Jacobian factorised = jacobian;
+          solve_in_place(factorised, correction);
           double step = 1.0;
           for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
             {
               std::array<double, 4> y = x;
               for (unsigned int i = 0; i < 4; ++i)
-                y[i] += step * correction(i, 0);
+                y[i] += step * correction[i][0];
               const auto trial_evaluation = evaluate(y, nullptr);
               if (trial_evaluation.second < norm || halving == 19)
                 {
@@ -459,23 +497,19 @@ namespace surfin
                          Tensor2            &P,
                          Tensor<4, 3>       *A) const
     {
-      // The elastic step: F_p and eps_p stay, P and its derivative at fixed
-      // F_p.
-      const auto elastic_step = [&]() {
-        updated = old;
-        if (A)
-          elastic_stress_and_tangent(F, old.F_p, P, *A);
-        else
-          P = piola_stress(F, old);
-        return false;
-      };
+      const Tensor2 G_n       = invert(old.F_p);
+      const Tensor2 F_e_trial = F * G_n;
 
       // Below this the trial state counts as elastic: the round-off of a
       // converged plastic state (|Phi| about 1e-13 mu) must not start a
-      // vanishing plastic step.
-      const double trial = yield_function(F, old);
+      // vanishing plastic step. The elastic step keeps F_p and eps_p.
+      const double trial = yield_function(F_e_trial, old.eps_p);
       if (trial <= 1e-10 * std::max(hardening_law.yield_stress(old.eps_p), mu))
-        return elastic_step();
+        {
+          updated = old;
+          elastic_response(F, G_n, F_e_trial, P, A);
+          return false;
+        }
 
       // The return map in the principal axes of the trial C_e. The elastic
       // energy is isotropic, so the solution of {F_p = exp(sqrt(3/2) Delta
@@ -484,7 +518,6 @@ namespace surfin
       // strains, eps = eps_trial - sqrt(3/2) Delta eps_p n(eps), det F_e
       // stays that of the trial state, and four scalar unknowns remain
       // (Simo 1992, CMAME 99, exponential return in principal stretches).
-      const Tensor2 F_e_trial = F * invert(old.F_p);
       if (!(determinant(F_e_trial) > 0.0))
         throw std::domain_error("det F_e <= 0");
       const auto principal =
@@ -500,7 +533,11 @@ namespace surfin
       // A trial state just above the yield limit can converge to a
       // vanishing (round-off) plastic step: that step is elastic.
       if (!(delta_eps > 0.0))
-        return elastic_step();
+        {
+          updated = old;
+          elastic_response(F, G_n, F_e_trial, P, A);
+          return false;
+        }
       Tensor2 plastic_stretch;
       for (unsigned int a = 0; a < 3; ++a)
         plastic_stretch +=
@@ -526,34 +563,23 @@ namespace surfin
       //         + sum_{a != b} theta_ab (n_a.db.n_b) n_a (x) n_b,
       // theta_ab = (tau_a - tau_b) / (lambda_a - lambda_b), and its limit
       // (D_aa - D_ab) / (2 lambda_a) for (nearly) equal eigenvalues.
-      std::array<double, 3>  lambda_trial, tau;
+      std::array<double, 3>  lambda_trial;
       std::array<Tensor1, 3> n;
-      Tensor2                C_e;
       for (unsigned int a = 0; a < 3; ++a)
         {
           lambda_trial[a] = principal[a].first;
           n[a] = F_e_trial * principal[a].second / std::sqrt(lambda_trial[a]);
-          C_e[a][a] = std::exp(2.0 * principal_return.strain[a]);
         }
       // tau_a are the principal Mandel stresses at eps; H_ab = d tau_a /
       // d eps_b.
-      const Tensor2 M = mandel_stress(C_e);
-      Tensor2       H, D;
-      for (unsigned int b = 0; b < 3; ++b)
-        {
-          Tensor2 dC_e;
-          dC_e[b][b]       = 2.0 * C_e[b][b];
-          const Tensor2 dM = mandel_stress_derivative(C_e, dC_e);
-          for (unsigned int a = 0; a < 3; ++a)
-            H[a][b] = dM[a][a];
-        }
+      std::array<double, 3>                tau;
+      std::array<std::array<double, 3>, 3> H;
+      principal_mandel_stress(principal_return.strain, tau, &H);
+      Tensor2 D;
       for (unsigned int a = 0; a < 3; ++a)
-        {
-          tau[a] = M[a][a];
-          for (unsigned int b = 0; b < 3; ++b)
-            for (unsigned int c = 0; c < 3; ++c)
-              D[a][b] += H[a][c] * principal_return.strain_derivative[c][b];
-        }
+        for (unsigned int b = 0; b < 3; ++b)
+          for (unsigned int c = 0; c < 3; ++c)
+            D[a][b] += H[a][c] * principal_return.strain_derivative[c][b];
       Tensor2 theta;
       for (unsigned int a = 0; a < 3; ++a)
         for (unsigned int b = 0; b < 3; ++b)
@@ -569,36 +595,45 @@ namespace surfin
       Tensor2 tau_tensor;
       for (unsigned int a = 0; a < 3; ++a)
         tau_tensor += tau[a] * outer_product(n[a], n[a]);
-      const Tensor2 F_inv_T = transpose(invert(F));
-      P                     = tau_tensor * F_inv_T;
-      const Tensor2 G_n     = invert(old.F_p);
-      const Tensor2 C_p_inv = G_n * transpose(G_n);
-      for (unsigned int kL = 0; kL < 9; ++kL)
+      const Tensor2 F_inv = invert(F);
+      P                   = tau_tensor * transpose(F_inv);
+      // Along dF = e_k (x) e_L: db = dF C_p,n^-1 F^T + its transpose, so
+      // that n_a.db.n_b = n_a,k w_L.n_b + w_L.n_a n_b,k with w_L the row L
+      // of W = C_p,n^-1 F^T; d(tau F^-T) = dtau F^-T - P dF^T F^-T, with
+      // (n_a (x) n_b) F^-T = n_a (x) F^-1 n_b.
+      const Tensor2          W = G_n * transpose(G_n) * transpose(F);
+      std::array<Tensor1, 3> m;
+      Tensor2                w_n; // w_n[L][b] = w_L . n_b
+      for (unsigned int b = 0; b < 3; ++b)
         {
-          const Tensor2 dF        = unit(kL);
-          const Tensor2 dF_C_p_FT = dF * C_p_inv * transpose(F);
-          const Tensor2 db        = dF_C_p_FT + transpose(dF_C_p_FT);
-          Tensor2       db_n; // (n_a . db . n_b)
-          for (unsigned int a = 0; a < 3; ++a)
-            for (unsigned int b = 0; b < 3; ++b)
-              db_n[a][b] = n[a] * db * n[b];
-          Tensor2 dtau;
-          for (unsigned int a = 0; a < 3; ++a)
-            {
-              double d_tau_a = 0.0;
-              for (unsigned int b = 0; b < 3; ++b)
-                d_tau_a += D[a][b] * db_n[b][b] / (2.0 * lambda_trial[b]);
-              dtau += d_tau_a * outer_product(n[a], n[a]);
-              for (unsigned int b = 0; b < 3; ++b)
-                if (b != a)
-                  dtau += theta[a][b] * db_n[a][b] * outer_product(n[a], n[b]);
-            }
-          const Tensor2 dP =
-            dtau * F_inv_T - tau_tensor * F_inv_T * transpose(dF) * F_inv_T;
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int J = 0; J < 3; ++J)
-              (*A)[i][J][kL / 3][kL % 3] = dP[i][J];
+          m[b] = F_inv * n[b];
+          for (unsigned int L = 0; L < 3; ++L)
+            w_n[L][b] = W[L] * n[b];
         }
+      for (unsigned int k = 0; k < 3; ++k)
+        for (unsigned int L = 0; L < 3; ++L)
+          {
+            Tensor2 db_n; // (n_a . db . n_b)
+            for (unsigned int a = 0; a < 3; ++a)
+              for (unsigned int b = 0; b < 3; ++b)
+                db_n[a][b] = n[a][k] * w_n[L][b] + w_n[L][a] * n[b][k];
+            // dtau = sum_ab psi_ab n_a (x) n_b.
+            Tensor2 psi;
+            for (unsigned int a = 0; a < 3; ++a)
+              for (unsigned int b = 0; b < 3; ++b)
+                if (a == b)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    psi[a][a] += D[a][c] * db_n[c][c] / (2.0 * lambda_trial[c]);
+                else
+                  psi[a][b] = theta[a][b] * db_n[a][b];
+            Tensor2 dP;
+            for (unsigned int a = 0; a < 3; ++a)
+              for (unsigned int b = 0; b < 3; ++b)
+                dP += psi[a][b] * outer_product(n[a], m[b]);
+            for (unsigned int i = 0; i < 3; ++i)
+              for (unsigned int J = 0; J < 3; ++J)
+                (*A)[i][J][k][L] = dP[i][J] - P[i][L] * F_inv[J][k];
+          }
       return true;
     }
   } // namespace materials

@@ -1,5 +1,6 @@
 #include <surfin/solid/fbar_element.h>
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,27 +32,43 @@ namespace surfin
         return F3;
       }
 
+      /// What F_bar takes from the cell centre: F0^-1 and J0 = det F0.
+      template <int dim>
+      struct FBarCentre
+      {
+        dealii::Tensor<2, dim> F0_inv;
+        double                 J0 = 1.0;
+
+        FBarCentre(const FBarCellGradients<dim> &gradients,
+                   const dealii::Vector<double> &u_cell)
+        {
+          const dealii::Tensor<2, dim> F0 =
+            deformation_gradient(gradients.grad_phi_center, u_cell);
+          J0 = determinant(F0);
+          if (!(J0 > 0.0))
+            throw std::domain_error("F-bar element: det F <= 0");
+          F0_inv = invert(F0);
+        }
+      };
+
       /// The ingredients of F_bar at one quadrature point.
       template <int dim>
       struct FBarPoint
       {
-        dealii::Tensor<2, dim> F, F_inv, F0_inv;
+        dealii::Tensor<2, dim> F, F_inv;
         double                 beta = 1.0;
 
         FBarPoint(const FBarCellGradients<dim> &gradients,
                   const dealii::Vector<double> &u_cell,
+                  const FBarCentre<dim>        &centre,
                   const unsigned int            q)
         {
-          F = deformation_gradient(gradients.grad_phi[q], u_cell);
-          const dealii::Tensor<2, dim> F0 =
-            deformation_gradient(gradients.grad_phi_center, u_cell);
-          const double J  = determinant(F);
-          const double J0 = determinant(F0);
-          if (!(J > 0.0) || !(J0 > 0.0))
+          F              = deformation_gradient(gradients.grad_phi[q], u_cell);
+          const double J = determinant(F);
+          if (!(J > 0.0))
             throw std::domain_error("F-bar element: det F <= 0");
-          beta   = std::pow(J0 / J, 1.0 / dim);
-          F_inv  = invert(F);
-          F0_inv = invert(F0);
+          beta = dim == 2 ? std::sqrt(centre.J0 / J) : std::cbrt(centre.J0 / J);
+          F_inv = invert(F);
         }
 
         dealii::Tensor<2, 3>
@@ -106,7 +123,11 @@ namespace surfin
       const dealii::Vector<double> &u_cell,
       const unsigned int            q) const
     {
-      return FBarPoint<dim>(gradients, u_cell, q).F_bar();
+      return FBarPoint<dim>(gradients,
+                            u_cell,
+                            FBarCentre<dim>(gradients, u_cell),
+                            q)
+        .F_bar();
     }
 
 
@@ -127,18 +148,31 @@ namespace surfin
         tangent->reinit(n_dofs, n_dofs);
       updated.resize(old.size());
 
-      std::vector<dealii::Tensor<2, dim>> dF_bar(n_dofs), A_dF_bar(n_dofs);
-      std::vector<double>                 g(n_dofs), P_G(n_dofs), M, M0;
-      const auto                         &component = gradients.component;
+      // Fixed sizes on the stack (a Q1 cell has at most 24 dofs): this runs
+      // for every cell in every assembly.
+      constexpr unsigned int max_dofs = dim * (1u << dim);
+      AssertThrow(n_dofs <= max_dofs,
+                  dealii::ExcMessage("F-bar element: more dofs than Q1"));
+      std::array<dealii::Tensor<2, dim>, max_dofs> dF_bar, A_dF_bar;
+      std::array<double, max_dofs>                 g, P_G;
+      std::array<double, max_dofs * max_dofs>      M, M0;
+      const auto           &component = gradients.component;
+      const FBarCentre<dim> centre(gradients, u_cell);
+      // M0_ij (below) is the same at every quadrature point.
       if (tangent)
-        {
-          M.resize(n_dofs * n_dofs);
-          M0.resize(n_dofs * n_dofs);
-        }
+        for (unsigned int i = 0; i < n_dofs; ++i)
+          for (unsigned int j = 0; j < n_dofs; ++j)
+            {
+              double m0 = 0.0;
+              for (unsigned int b = 0; b < dim; ++b)
+                m0 += centre.F0_inv[b][component[i]] *
+                      gradients.grad_phi_center[j][component[j]][b];
+              M0[i * n_dofs + j] = m0;
+            }
 
       for (unsigned int q = 0; q < gradients.JxW.size(); ++q)
         {
-          const FBarPoint<dim> point(gradients, u_cell, q);
+          const FBarPoint<dim> point(gradients, u_cell, centre, q);
           dealii::Tensor<2, 3> P3;
           dealii::Tensor<4, 3> A3;
           material.stress(
@@ -163,7 +197,7 @@ namespace surfin
               for (unsigned int b = 0; b < dim; ++b)
                 {
                   trace_F += point.F_inv[b][c] * G[c][b];
-                  trace_F0 += point.F0_inv[b][c] * G0[c][b];
+                  trace_F0 += centre.F0_inv[b][c] * G0[c][b];
                 }
               g[i]      = alpha * (trace_F0 - trace_F);
               dF_bar[i] = point.beta * (G + point.F * g[i]);
@@ -193,16 +227,11 @@ namespace surfin
               const unsigned int ci = component[i];
               for (unsigned int j = 0; j < n_dofs; ++j)
                 {
-                  double m = 0.0, m0 = 0.0;
+                  double m = 0.0;
                   for (unsigned int b = 0; b < dim; ++b)
-                    {
-                      m += point.F_inv[b][ci] *
-                           gradients.grad_phi[q][j][component[j]][b];
-                      m0 += point.F0_inv[b][ci] *
-                            gradients.grad_phi_center[j][component[j]][b];
-                    }
-                  M[i * n_dofs + j]  = m;
-                  M0[i * n_dofs + j] = m0;
+                    m += point.F_inv[b][ci] *
+                         gradients.grad_phi[q][j][component[j]][b];
+                  M[i * n_dofs + j] = m;
                 }
             }
           for (unsigned int i = 0; i < n_dofs; ++i)

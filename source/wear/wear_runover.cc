@@ -231,7 +231,30 @@ namespace surfin
       sparsity_pattern.copy_from(dsp);
       system_matrix.reinit(sparsity_pattern);
 
+      setup_reference_geometry();
+    }
+
+
+    template <int dim>
+    void
+    WearRunover<dim>::setup_reference_geometry()
+    {
       setup_contact_faces();
+      dealii::FEValues<dim> fe_values(fe,
+                                      dealii::QGauss<dim>(2),
+                                      dealii::update_gradients |
+                                        dealii::update_JxW_values);
+      dealii::FEValues<dim> center_values(fe,
+                                          dealii::QGauss<dim>(1),
+                                          dealii::update_gradients);
+      cell_gradients.resize(triangulation.n_active_cells());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          fe_values.reinit(cell);
+          center_values.reinit(cell);
+          cell_gradients[cell->active_cell_index()].fill(fe_values,
+                                                         center_values);
+        }
     }
 
 
@@ -283,7 +306,7 @@ namespace surfin
           for (const auto &cell : triangulation.active_cell_iterators())
             for (const unsigned int v : cell->vertex_indices())
               cell->vertex(v) = initial_vertices[cell->vertex_index(v)];
-          setup_contact_faces();
+          setup_reference_geometry();
           sheet_rezoned = false;
         }
       const unsigned int n_q = dealii::Utilities::pow(2, dim);
@@ -405,7 +428,7 @@ namespace surfin
         for (const unsigned int v : cell->vertex_indices())
           cell->vertex(v) = positions[cell->vertex_index(v)];
       sheet_rezoned = true;
-      setup_contact_faces();
+      setup_reference_geometry();
 
       // The state at a new quadrature point: linear in the old cell that
       // holds it, through that cell's quadrature points (second order where
@@ -498,10 +521,8 @@ namespace surfin
                                const bool              with_matrix)
     {
       dealii::TimerOutput::Scope timer(computing_timer, "assembly");
-      const dealii::QGauss<dim>  quadrature(2);
-      const dealii::QGauss<dim>  center(1);
       const unsigned int         n_dofs = fe.n_dofs_per_cell();
-      const unsigned int         n_q    = quadrature.size();
+      const unsigned int         n_q    = dealii::Utilities::pow(2, dim);
 
       if (with_matrix)
         system_matrix = 0;
@@ -515,26 +536,6 @@ namespace surfin
       // rethrown after the loop.
       struct Scratch
       {
-        Scratch(const dealii::FiniteElement<dim> &fe,
-                const dealii::Quadrature<dim>    &quadrature,
-                const dealii::Quadrature<dim>    &center)
-            : fe_values(fe,
-                        quadrature,
-                        dealii::update_gradients | dealii::update_JxW_values)
-            , center_values(fe, center, dealii::update_gradients)
-            , u_cell(fe.n_dofs_per_cell())
-            , old(quadrature.size())
-            , updated(quadrature.size())
-        {
-        }
-        Scratch(const Scratch &other)
-            : Scratch(other.fe_values.get_fe(),
-                      other.fe_values.get_quadrature(),
-                      other.center_values.get_quadrature())
-        {
-        }
-        dealii::FEValues<dim>                fe_values, center_values;
-        solid::FBarCellGradients<dim>        gradients;
         dealii::Vector<double>               u_cell;
         std::vector<materials::PlasticState> old, updated;
       };
@@ -559,16 +560,15 @@ namespace surfin
             copy.K_cell.reinit(n_dofs, n_dofs);
           try
             {
-              scratch.fe_values.reinit(cell);
-              scratch.center_values.reinit(cell);
-              scratch.gradients.fill(scratch.fe_values, scratch.center_values);
+              scratch.u_cell.reinit(n_dofs);
+              scratch.old.resize(n_q);
               cell->get_dof_indices(copy.dofs);
               for (unsigned int i = 0; i < n_dofs; ++i)
                 scratch.u_cell[i] = trial.solution[copy.dofs[i]];
               const unsigned int first = cell->active_cell_index() * n_q;
               for (unsigned int q = 0; q < n_q; ++q)
                 scratch.old[q] = accepted.plastic[first + q];
-              element->cell_system(scratch.gradients,
+              element->cell_system(cell_gradients[cell->active_cell_index()],
                                    scratch.u_cell,
                                    scratch.old,
                                    scratch.updated,
@@ -601,7 +601,7 @@ namespace surfin
                                                            copy.dofs,
                                                            rhs);
         },
-        Scratch(fe, quadrature, center),
+        Scratch(),
         Copy());
       if (failure)
         std::rethrow_exception(failure);
@@ -1303,24 +1303,16 @@ namespace surfin
     std::vector<dealii::Tensor<2, 3>>
     WearRunover<dim>::accepted_deformation_gradients() const
     {
-      const dealii::QGauss<dim> quadrature(2);
-      const dealii::QGauss<dim> center(1);
-      dealii::FEValues<dim>     fe_values(
-        fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
-      dealii::FEValues<dim> center_values(fe, center, dealii::update_gradients);
       std::vector<dealii::Tensor<2, 3>>            F;
-      solid::FBarCellGradients<dim>                gradients;
       std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
       dealii::Vector<double>                       u_cell(fe.n_dofs_per_cell());
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
-          fe_values.reinit(cell);
-          center_values.reinit(cell);
-          gradients.fill(fe_values, center_values);
+          const auto &gradients = cell_gradients[cell->active_cell_index()];
           cell->get_dof_indices(dofs);
           for (unsigned int i = 0; i < dofs.size(); ++i)
             u_cell[i] = accepted.solution[dofs[i]];
-          for (unsigned int q = 0; q < quadrature.size(); ++q)
+          for (unsigned int q = 0; q < gradients.JxW.size(); ++q)
             F.push_back(
               element->modified_deformation_gradient(gradients, u_cell, q));
         }

@@ -205,17 +205,47 @@ namespace surfin
       principal_return_map(const std::array<double, 3> &eps_trial,
                            const double                 eps_p_old) const;
 
-      /// dM along dC_e (the derivative of mandel_stress()).
-      dealii::Tensor<2, 3>
-      mandel_stress_derivative(const dealii::Tensor<2, 3> &C_e,
-                               const dealii::Tensor<2, 3> &dC_e) const;
+      /**
+       * The Mandel stress of both energies is M = a C_e + b I, a and b
+       * functions of J_e = det F_e and I_1 = tr C_e: (4.62) a = mu, b =
+       * lambda (J_e^2 - 1) / 2 - mu; (3.24) a = mu J_e^{-2/3}, b = K (J_e -
+       * 1) J_e - a I_1 / 3. The stress and its tangents follow in closed
+       * form from a, b and their partial derivatives.
+       */
+      struct StressCoefficients
+      {
+        double a   = 0.0;
+        double b   = 0.0;
+        double a_J = 0.0; ///< da/dJ_e
+        double a_I = 0.0; ///< da/dI_1
+        double b_J = 0.0; ///< db/dJ_e
+        double b_I = 0.0; ///< db/dI_1
+      };
 
-      /// P(F, F_p) (4.63) and A = dP/dF at fixed F_p (an elastic step).
+      StressCoefficients
+      stress_coefficients(const double J_e, const double I_1) const;
+
+      /// Principal Mandel stresses tau_a at the principal elastic
+      /// logarithmic strains @p eps, and d tau_a / d eps_b if asked for.
       void
-      elastic_stress_and_tangent(const dealii::Tensor<2, 3> &F,
-                                 const dealii::Tensor<2, 3> &F_p,
-                                 dealii::Tensor<2, 3>       &P,
-                                 dealii::Tensor<4, 3>       &A) const;
+      principal_mandel_stress(
+        const std::array<double, 3>          &eps,
+        std::array<double, 3>                &tau,
+        std::array<std::array<double, 3>, 3> *dtau_deps) const;
+
+      /// P (4.63) at fixed F_p (G = F_p^{-1}, F_e = F G) and, if @p A is
+      /// not null, A = dP/dF: the elastic step. Throws std::domain_error
+      /// where det F_e <= 0.
+      void
+      elastic_response(const dealii::Tensor<2, 3> &F,
+                       const dealii::Tensor<2, 3> &G,
+                       const dealii::Tensor<2, 3> &F_e,
+                       dealii::Tensor<2, 3>       &P,
+                       dealii::Tensor<4, 3>       *A) const;
+
+      /// Phi of an elastic deformation @p F_e at the plastic strain @p eps_p.
+      double
+      yield_function(const dealii::Tensor<2, 3> &F_e, const double eps_p) const;
     };
 
 

@@ -263,6 +263,9 @@ namespace surfin
       };
       SheetState                           accepted, trial;
       std::vector<materials::PlasticState> updated_plastic;
+      /// The F-bar shape gradients of every cell on the reference mesh: the
+      /// sheet is total Lagrangian between rezones, so they stay.
+      std::vector<solid::FBarCellGradients<dim>> cell_gradients;
       /// LU factors of the Newton tangent; the symbolic analysis is kept
       /// while the sparsity pattern is (the whole passover).
       solid::SparseLU                        tangent_lu;
@@ -281,6 +284,10 @@ namespace surfin
       make_grid();
       void
       setup_system();
+      /// What the reference mesh (initial or rezoned) fixes: the contact
+      /// points on its bottom faces and the shape gradients of its cells.
+      void
+      setup_reference_geometry();
       /// The contact points on the bottom faces of the current mesh.
       void
       setup_contact_faces();
