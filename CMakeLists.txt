@@ -33,6 +33,11 @@ add_library(surfin SHARED ${SURFIN_SOURCES})
 target_include_directories(surfin PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(surfin)
 target_link_libraries(surfin CGAL::CGAL)
+# KLU (SuiteSparse, which deal.II's UMFPACK comes with) for RefactoringLU.
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+target_include_directories(surfin PRIVATE ${KLU_INCLUDE_DIR})
+target_link_libraries(surfin ${KLU_LIBRARY})
 
 if("${SURFIN_MODULES}" STREQUAL "${SURFIN_ALL_MODULES}")
   add_subdirectory(applications)

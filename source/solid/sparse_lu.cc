@@ -41,16 +41,8 @@ namespace surfin
     bool
     SparseLU::same_pattern(const dealii::SparseMatrix<double> &matrix) const
     {
-      const auto &pattern = matrix.get_sparsity_pattern();
-      if (symbolic == nullptr || pattern.n_rows() + 1 != row_start.size() ||
-          pattern.n_nonzero_elements() != pattern_columns.size())
-        return false;
-      std::size_t k = 0;
-      for (unsigned int row = 0; row < pattern.n_rows(); ++row)
-        for (unsigned int j = 0; j < pattern.row_length(row); ++j, ++k)
-          if (pattern.column_number(row, j) != pattern_columns[k])
-            return false;
-      return true;
+      return symbolic != nullptr &&
+             rows.describes(matrix.get_sparsity_pattern());
     }
 
 
@@ -59,37 +51,7 @@ namespace surfin
     {
       free_numeric();
       free_symbolic();
-      const auto        &pattern = matrix.get_sparsity_pattern();
-      const unsigned int n       = pattern.n_rows();
-      AssertDimension(n, pattern.n_cols());
-
-      row_start.assign(n + 1, 0);
-      column.resize(pattern.n_nonzero_elements());
-      std::vector<long> source_entry(pattern.n_nonzero_elements());
-      sorted_position.resize(pattern.n_nonzero_elements());
-      pattern_columns.resize(pattern.n_nonzero_elements());
-      std::size_t k = 0;
-      for (unsigned int row = 0; row < n; ++row)
-        {
-          const std::size_t first = k;
-          for (unsigned int j = 0; j < pattern.row_length(row); ++j, ++k)
-            {
-              pattern_columns[k] = pattern.column_number(row, j);
-              source_entry[k]    = k;
-            }
-          std::sort(source_entry.begin() + first,
-                    source_entry.begin() + k,
-                    [&](const long a, const long b) {
-                      return pattern_columns[a] < pattern_columns[b];
-                    });
-          for (std::size_t i = first; i < k; ++i)
-            {
-              column[i] = pattern_columns[source_entry[i]];
-              sorted_position[source_entry[i]] = i;
-            }
-          row_start[row + 1] = k;
-        }
-      value.resize(k);
+      rows.build(matrix.get_sparsity_pattern());
       analyse_arrays();
     }
 
@@ -97,7 +59,7 @@ namespace surfin
     void
     SparseLU::analyse_arrays()
     {
-      const long n = static_cast<long>(row_start.size()) - 1;
+      const long n = static_cast<long>(rows.row_start.size()) - 1;
       control.resize(UMFPACK_CONTROL);
       umfpack_dl_defaults(control.data());
       control[UMFPACK_IRSTEP] = 0;
@@ -110,8 +72,8 @@ namespace surfin
       // Pattern only (no values): see the class documentation.
       const long status = umfpack_dl_symbolic(n,
                                               n,
-                                              row_start.data(),
-                                              column.data(),
+                                              rows.row_start.data(),
+                                              rows.column.data(),
                                               nullptr,
                                               &symbolic,
                                               control.data(),
@@ -133,9 +95,7 @@ namespace surfin
     {
       if (!same_pattern(matrix))
         analyse(matrix);
-      std::size_t k = 0;
-      for (const auto &entry : matrix)
-        value[sorted_position[k++]] = entry.value();
+      rows.copy_values(matrix);
       factorize_arrays();
     }
 
@@ -144,9 +104,9 @@ namespace surfin
     SparseLU::factorize_arrays()
     {
       free_numeric();
-      const long status = umfpack_dl_numeric(row_start.data(),
-                                             column.data(),
-                                             value.data(),
+      const long status = umfpack_dl_numeric(rows.row_start.data(),
+                                             rows.column.data(),
+                                             rows.value.data(),
                                              symbolic,
                                              &numeric,
                                              control.data(),
@@ -167,11 +127,11 @@ namespace surfin
     SparseLU::write(std::ostream &out) const
     {
       Assert(numeric != nullptr, dealii::ExcMessage("Nothing factorised."));
-      base::write_binary(out, row_start);
-      base::write_binary(out, column);
-      base::write_binary(out, sorted_position);
-      base::write_binary(out, value);
-      base::write_binary(out, pattern_columns);
+      base::write_binary(out, rows.row_start);
+      base::write_binary(out, rows.column);
+      base::write_binary(out, rows.sorted_position);
+      base::write_binary(out, rows.value);
+      base::write_binary(out, rows.pattern_columns);
     }
 
 
@@ -180,12 +140,13 @@ namespace surfin
     {
       free_numeric();
       free_symbolic();
-      base::read_binary(in, row_start);
-      base::read_binary(in, column);
-      base::read_binary(in, sorted_position);
-      base::read_binary(in, value);
-      base::read_binary(in, pattern_columns);
-      if (!in || row_start.empty() || column.size() != value.size())
+      base::read_binary(in, rows.row_start);
+      base::read_binary(in, rows.column);
+      base::read_binary(in, rows.sorted_position);
+      base::read_binary(in, rows.value);
+      base::read_binary(in, rows.pattern_columns);
+      if (!in || rows.row_start.empty() ||
+          rows.column.size() != rows.value.size())
         throw std::runtime_error("the stored LU factorisation is truncated");
       analyse_arrays();
       factorize_arrays();
@@ -202,9 +163,9 @@ namespace surfin
       // The factors are those of A^T (the CSR arrays read as columns), so
       // A x = b is the transposed solve.
       const long status = umfpack_dl_wsolve(UMFPACK_At,
-                                            row_start.data(),
-                                            column.data(),
-                                            value.data(),
+                                            rows.row_start.data(),
+                                            rows.column.data(),
+                                            rows.value.data(),
                                             dst.data(),
                                             src.data(),
                                             numeric,

@@ -21,18 +21,42 @@ namespace surfin
         double       w0, w1, w2;
       };
 
+      /// At most six entries (two values, two slopes of two entries each),
+      /// on the stack: the contact evaluates stencils at every contact point
+      /// in every assembly.
+      struct Stencil
+      {
+        std::array<StencilEntry, 6> entries;
+        unsigned int                size = 0;
+
+        const StencilEntry *
+        begin() const
+        {
+          return entries.data();
+        }
+        const StencilEntry *
+        end() const
+        {
+          return entries.data() + size;
+        }
+      };
+
       /**
        * Catmull-Rom stencil at grid coordinate @p s on @p n_nodes nodes:
        * non-periodic (central slopes inside, one-sided at the ends, the end
        * cells extrapolated outside) or periodic with wrap-around.
        */
-      std::vector<StencilEntry>
+      Stencil
       hermite_stencil(const double       s,
                       const unsigned int n_nodes,
                       const bool         periodic)
       {
+        Stencil entries;
         if (n_nodes == 1)
-          return {{0, 1.0, 0.0, 0.0}};
+          {
+            entries.entries[entries.size++] = {0, 1.0, 0.0, 0.0};
+            return entries;
+          }
         int cell = static_cast<int>(std::floor(s));
         if (!periodic)
           cell = std::clamp(cell, 0, static_cast<int>(n_nodes) - 2);
@@ -52,10 +76,11 @@ namespace surfin
         auto      wrap = [&](const int k) {
           return static_cast<unsigned int>(((k % n) + n) % n);
         };
-        std::vector<StencilEntry> entries;
         auto add = [&](const int k, const double c, const unsigned int basis) {
-          entries.push_back(
-            {wrap(k), c * H[basis], c * dH[basis], c * ddH[basis]});
+          entries.entries[entries.size++] = {wrap(k),
+                                             c * H[basis],
+                                             c * dH[basis],
+                                             c * ddH[basis]};
         };
         // The slope M_k (in grid units) of node k as a combination of
         // values.

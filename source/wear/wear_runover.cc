@@ -309,6 +309,10 @@ namespace surfin
           setup_reference_geometry();
           sheet_rezoned = false;
         }
+      // Each passover pivots afresh, so that a run resumed from the restart
+      // file of a passover repeats the uninterrupted one.
+      if constexpr (dim == 2)
+        tangent_lu.reset();
       const unsigned int n_q = dealii::Utilities::pow(2, dim);
       accepted.solution.reinit(dof_handler.n_dofs());
       accepted.plastic.assign(triangulation.n_active_cells() * n_q,

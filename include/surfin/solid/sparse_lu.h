@@ -5,6 +5,8 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <surfin/solid/sorted_rows.h>
+
 #include <istream>
 #include <ostream>
 #include <vector>
@@ -81,19 +83,9 @@ namespace surfin
       void
       free_symbolic();
 
-      /**
-       * The rows of the matrix, whose CSR arrays UMFPACK reads as the
-       * compressed columns of A^T (it then solves with A^T transposed).
-       * UMFPACK wants the entries of each column sorted; deal.II stores the
-       * diagonal first, so entry k of the matrix (in its storage order) is
-       * value sorted_position[k] of the sorted arrays.
-       */
-      std::vector<long>        row_start;
-      std::vector<long>        column;
-      std::vector<std::size_t> sorted_position;
-      std::vector<double>      value;
-      /// The pattern's columns in deal.II's order, to recognise it.
-      std::vector<unsigned int> pattern_columns;
+      /// The matrix as UMFPACK reads it: as the compressed columns of A^T
+      /// (it then solves with A^T transposed).
+      SortedRows<long> rows;
 
       void                       *symbolic = nullptr;
       void                       *numeric  = nullptr;

@@ -13,6 +13,7 @@
 #include <surfin/materials/friction_law.h>
 #include <surfin/materials/solid_material.h>
 #include <surfin/solid/fbar_element.h>
+#include <surfin/solid/refactoring_lu.h>
 #include <surfin/solid/sparse_lu.h>
 #include <surfin/wear/elastic_tool.h>
 #include <surfin/wear/rigid_surface_contact.h>
@@ -20,6 +21,7 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace surfin
@@ -266,9 +268,12 @@ namespace surfin
       /// The F-bar shape gradients of every cell on the reference mesh: the
       /// sheet is total Lagrangian between rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
-      /// LU factors of the Newton tangent; the symbolic analysis is kept
-      /// while the sparsity pattern is (the whole passover).
-      solid::SparseLU                        tangent_lu;
+      /// LU factors of the Newton tangent. The 2d cut-out (some 500
+      /// unknowns) reuses its pivots from one Newton iteration to the next
+      /// (a third of UMFPACK's time); the 3d one (5k-50k unknowns) needs
+      /// UMFPACK's supernodal kernels for its fill-in.
+      std::conditional_t<dim == 2, solid::RefactoringLU, solid::SparseLU>
+                                             tangent_lu;
       std::vector<ContactPointResponse<dim>> responses;
 
       /// Forces of the last assembly: the contact force on the sheet and
