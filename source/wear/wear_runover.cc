@@ -1,3 +1,4 @@
+#include <deal.II/base/parallel.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -610,6 +611,36 @@ namespace surfin
       if (failure)
         std::rethrow_exception(failure);
 
+      // The contact points are independent of each other: their responses
+      // (a closest-point projection each) in parallel, then their
+      // contributions in the order of the points.
+      std::vector<dealii::Point<dim>> positions;
+      positions.reserve(n_contact_points);
+      for (const auto &face : contact_faces)
+        for (unsigned int q = 0; q < face.JxW.size(); ++q)
+          positions.push_back(contact_point_position(face, q));
+      std::vector<std::exception_ptr> point_failure(n_contact_points);
+      dealii::parallel::apply_to_subranges(
+        0u,
+        n_contact_points,
+        [&](const unsigned int begin, const unsigned int end) {
+          for (unsigned int p = begin; p < end; ++p)
+            try
+              {
+                ContactPointHistory<dim> history = accepted.contact[p];
+                history.multiplier               = trial.contact[p].multiplier;
+                responses[p] = contact->evaluate(positions[p], history);
+              }
+            catch (...)
+              {
+                point_failure[p] = std::current_exception();
+              }
+        },
+        16);
+      for (const auto &e : point_failure)
+        if (e)
+          std::rethrow_exception(e);
+
       dealii::Vector<double>     r_cell;
       dealii::FullMatrix<double> K_cell;
       contact_force      = 0;
@@ -621,12 +652,7 @@ namespace surfin
           K_cell.reinit(n, n);
           for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
             {
-              const dealii::Point<dim> x = contact_point_position(face, q);
-              ContactPointHistory<dim> history = accepted.contact[point];
-              history.multiplier = trial.contact[point].multiplier;
-              const ContactPointResponse<dim> response =
-                contact->evaluate(x, history);
-              responses[point] = response;
+              const ContactPointResponse<dim> &response = responses[point];
               if (!response.active)
                 continue;
               contact_force += response.traction * face.JxW[q];
