@@ -312,8 +312,7 @@ namespace surfin
         }
       // Each passover pivots afresh, so that a run resumed from the restart
       // file of a passover repeats the uninterrupted one.
-      if constexpr (dim == 2)
-        tangent_lu.reset();
+      refactoring_lu.reset();
       const unsigned int n_q = dealii::Utilities::pow(2, dim);
       accepted.solution.reinit(dof_handler.n_dofs());
       accepted.plastic.assign(triangulation.n_active_cells() * n_q,
@@ -917,8 +916,16 @@ namespace surfin
                     break;
                   {
                     dealii::TimerOutput::Scope timer(computing_timer, "solve");
-                    tangent_lu.factorize(system_matrix);
-                    tangent_lu.vmult(update, rhs);
+                    if (parameters.reuse_pivots)
+                      {
+                        refactoring_lu.factorize(system_matrix);
+                        refactoring_lu.vmult(update, rhs);
+                      }
+                    else
+                      {
+                        sparse_lu.factorize(system_matrix);
+                        sparse_lu.vmult(update, rhs);
+                      }
                   }
                   update *= -1.0;
                   newton_constraints->distribute(update);

@@ -191,6 +191,18 @@ namespace surfin
                         dealii::Patterns::Integer(0),
                         "Halvings of an increment before the passover "
                         "stops.");
+      prm.declare_entry(
+        "linear solver",
+        "automatic",
+        dealii::Patterns::Selection("automatic|KLU|UMFPACK"),
+        "Sparse LU of the Newton tangent. KLU reuses the pivots of the "
+        "passover's first factorisation while their growth stays within a "
+        "factor of 100: for the 2d cut-out (500-900 unknowns) it takes half to "
+        "three quarters of UMFPACK's time. UMFPACK pivots afresh every time; "
+        "its supernodal kernels suit the fill-in of the 3d cut-out (2k-50k "
+        "unknowns), where KLU is several times slower "
+        "(doc/benchmarks/wear_runover_linear_solver.md). automatic: KLU in 2d, "
+        "UMFPACK in 3d.");
       prm.leave_subsection();
 
       prm.enter_subsection("output");
@@ -333,9 +345,11 @@ namespace surfin
                           "mu K");
       });
       in_subsection(prm, "solver", [&]() {
-        max_newton_iterations = prm.get_integer("max Newton iterations");
-        force_tolerance       = get_positive_double(prm, "force tolerance");
-        max_cutbacks          = prm.get_integer("max cutbacks");
+        max_newton_iterations    = prm.get_integer("max Newton iterations");
+        force_tolerance          = get_positive_double(prm, "force tolerance");
+        max_cutbacks             = prm.get_integer("max cutbacks");
+        const std::string solver = prm.get("linear solver");
+        reuse_pivots = solver == "KLU" || (solver == "automatic" && dim == 2);
       });
       in_subsection(prm, "output", [&]() {
         output_directory = prm.get("directory");

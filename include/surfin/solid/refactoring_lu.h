@@ -21,10 +21,10 @@ namespace surfin
      * the pivot growth stays within a factor of 100 of that of the last
      * fresh factorisation, and choose them afresh otherwise.
      *
-     * For systems of a few thousand unknowns the refactorisation costs a
-     * fraction of a fresh UMFPACK factorisation (SparseLU); for large 3d
-     * systems, where the fill-in dominates, SparseLU's supernodal kernels
-     * are the better choice.
+     * For the 2d wear cut-out (500-900 unknowns) the refactorisation takes
+     * half to three quarters of the time of a fresh UMFPACK factorisation
+     * (SparseLU); for 3d systems, where the fill-in dominates, SparseLU's
+     * supernodal kernels are several times faster.
      *
      * The factors depend on the matrices since the last reset(): a caller
      * that must repeat itself bit for bit from a restart resets where the

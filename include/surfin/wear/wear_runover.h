@@ -21,7 +21,6 @@
 
 #include <memory>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace surfin
@@ -79,6 +78,8 @@ namespace surfin
       unsigned int max_newton_iterations = 25;
       double       force_tolerance       = 1e-10;
       unsigned int max_cutbacks          = 6;
+      /// Factorise the tangent with KLU, reusing its pivots (else UMFPACK).
+      bool reuse_pivots = true;
 
       // output
       std::string  output_directory     = "output/wear_runover";
@@ -268,12 +269,9 @@ namespace surfin
       /// The F-bar shape gradients of every cell on the reference mesh: the
       /// sheet is total Lagrangian between rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
-      /// LU factors of the Newton tangent. The 2d cut-out (some 500
-      /// unknowns) reuses its pivots from one Newton iteration to the next
-      /// (a third of UMFPACK's time); the 3d one (5k-50k unknowns) needs
-      /// UMFPACK's supernodal kernels for its fill-in.
-      std::conditional_t<dim == 2, solid::RefactoringLU, solid::SparseLU>
-                                             tangent_lu;
+      /// LU factors of the Newton tangent ('solver/linear solver').
+      solid::RefactoringLU                   refactoring_lu;
+      solid::SparseLU                        sparse_lu;
       std::vector<ContactPointResponse<dim>> responses;
 
       /// Forces of the last assembly: the contact force on the sheet and
