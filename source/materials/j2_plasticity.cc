@@ -283,12 +283,20 @@ namespace surfin
     }
 
 
+    J2Plasticity::StressCoefficients
+    J2Plasticity::stress_coefficients(const Tensor2 &F_e) const
+    {
+      return stress_coefficients(determinant(F_e), scalar_product(F_e, F_e));
+    }
+
+
     void
-    J2Plasticity::elastic_response(const Tensor2 &F,
-                                   const Tensor2 &G,
-                                   const Tensor2 &F_e,
-                                   Tensor2       &P,
-                                   Tensor<4, 3>  *A) const
+    J2Plasticity::elastic_response(const Tensor2            &F,
+                                   const Tensor2            &G,
+                                   const Tensor2            &F_e,
+                                   const StressCoefficients &k,
+                                   Tensor2                  &P,
+                                   Tensor<4, 3>             *A) const
     {
       // With M = a C_e + b I and F_e^{-T} C_e = F_e, (4.63) is
       //   P = F_e^{-T} M G^T = a X + b Y,  X = F C_p^{-1}, Y = F^{-T},
@@ -298,7 +306,6 @@ namespace surfin
       const double J_e = determinant(F_e);
       if (!(J_e > 0.0))
         throw std::domain_error("det F_e <= 0");
-      const auto    k = stress_coefficients(J_e, scalar_product(F_e, F_e));
       const Tensor2 C_p_inv = G * transpose(G);
       const Tensor2 X       = F * C_p_inv;
       const Tensor2 Y       = transpose(invert(F));
@@ -321,20 +328,21 @@ namespace surfin
     J2Plasticity::piola_stress(const Tensor2      &F,
                                const PlasticState &state) const
     {
-      const Tensor2 G = invert(state.F_p);
+      const Tensor2 G   = invert(state.F_p);
+      const Tensor2 F_e = F * G;
       Tensor2       P;
-      elastic_response(F, G, F * G, P, nullptr);
+      elastic_response(F, G, F_e, stress_coefficients(F_e), P, nullptr);
       return P;
     }
 
 
     double
-    J2Plasticity::yield_function(const Tensor2 &F_e, const double eps_p) const
+    J2Plasticity::yield_function(const Tensor2            &F_e,
+                                 const StressCoefficients &k,
+                                 const double              eps_p) const
     {
       // dev M = a dev C_e.
-      const Tensor2 C_e = transpose(F_e) * F_e;
-      const auto    k   = stress_coefficients(determinant(F_e), trace(C_e));
-      return sqrt_3_2 * k.a * deviator(C_e).norm() -
+      return sqrt_3_2 * k.a * deviator(transpose(F_e) * F_e).norm() -
              hardening_law.yield_stress(eps_p);
     }
 
@@ -343,7 +351,8 @@ namespace surfin
     J2Plasticity::yield_function(const Tensor2      &F,
                                  const PlasticState &state) const
     {
-      return yield_function(F * invert(state.F_p), state.eps_p);
+      const Tensor2 F_e = F * invert(state.F_p);
+      return yield_function(F_e, stress_coefficients(F_e), state.eps_p);
     }
 
 
@@ -503,11 +512,14 @@ namespace surfin
       // Below this the trial state counts as elastic: the round-off of a
       // converged plastic state (|Phi| about 1e-13 mu) must not start a
       // vanishing plastic step. The elastic step keeps F_p and eps_p.
-      const double trial = yield_function(F_e_trial, old.eps_p);
+      // The trial state's coefficients serve the yield check and, if the
+      // step is elastic, the stress.
+      const StressCoefficients k_trial = stress_coefficients(F_e_trial);
+      const double trial = yield_function(F_e_trial, k_trial, old.eps_p);
       if (trial <= 1e-10 * std::max(hardening_law.yield_stress(old.eps_p), mu))
         {
           updated = old;
-          elastic_response(F, G_n, F_e_trial, P, A);
+          elastic_response(F, G_n, F_e_trial, k_trial, P, A);
           return false;
         }
 
@@ -535,7 +547,7 @@ namespace surfin
       if (!(delta_eps > 0.0))
         {
           updated = old;
-          elastic_response(F, G_n, F_e_trial, P, A);
+          elastic_response(F, G_n, F_e_trial, k_trial, P, A);
           return false;
         }
       Tensor2 plastic_stretch;

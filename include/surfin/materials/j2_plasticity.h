@@ -225,6 +225,10 @@ namespace surfin
       StressCoefficients
       stress_coefficients(const double J_e, const double I_1) const;
 
+      /// The coefficients of an elastic deformation @p F_e (I_1 = F_e : F_e).
+      StressCoefficients
+      stress_coefficients(const dealii::Tensor<2, 3> &F_e) const;
+
       /// Principal Mandel stresses tau_a at the principal elastic
       /// logarithmic strains @p eps, and d tau_a / d eps_b if asked for.
       void
@@ -233,19 +237,23 @@ namespace surfin
         std::array<double, 3>                &tau,
         std::array<std::array<double, 3>, 3> *dtau_deps) const;
 
-      /// P (4.63) at fixed F_p (G = F_p^{-1}, F_e = F G) and, if @p A is
-      /// not null, A = dP/dF: the elastic step. Throws std::domain_error
-      /// where det F_e <= 0.
+      /// P (4.63) at fixed F_p (G = F_p^{-1}, F_e = F G, @p k the
+      /// coefficients of F_e) and, if @p A is not null, A = dP/dF: the
+      /// elastic step. Throws std::domain_error where det F_e <= 0.
       void
       elastic_response(const dealii::Tensor<2, 3> &F,
                        const dealii::Tensor<2, 3> &G,
                        const dealii::Tensor<2, 3> &F_e,
+                       const StressCoefficients   &k,
                        dealii::Tensor<2, 3>       &P,
                        dealii::Tensor<4, 3>       *A) const;
 
-      /// Phi of an elastic deformation @p F_e at the plastic strain @p eps_p.
+      /// Phi of an elastic deformation @p F_e (coefficients @p k) at the
+      /// plastic strain @p eps_p.
       double
-      yield_function(const dealii::Tensor<2, 3> &F_e, const double eps_p) const;
+      yield_function(const dealii::Tensor<2, 3> &F_e,
+                     const StressCoefficients   &k,
+                     const double                eps_p) const;
     };
 
 
