@@ -2,8 +2,11 @@
 // differences of the stress (each evaluation a full return map from the
 // same old state), in an elastic and a plastic state and in plastic states
 // with two equal principal stretches, for both elastic
-// energies and the three hardening laws; and the Mandel stresses (4.62) and
-// of (3.24) against 2 C_e dpsi_e/dC_e by central differences of the energy.
+// energies and the three hardening laws; the Mandel stresses (4.62) and of
+// (3.24) against 2 C_e dpsi_e/dC_e by central differences of the energy; and
+// the Piola stress the library computes in closed form (M = a C_e + b I,
+// P = F_e^-T M F_p^-T) against dpsi_e(C_e(F))/dF, C_e = F_p^-T F^T F F_p^-1,
+// by central differences of the energy, at a plastic deformation F_p != I.
 #include "j2_test_laws.h"
 
 #include <cmath>
@@ -90,10 +93,31 @@ main()
             }
         const Tensor<2, 3> M_energy = 2.0 * C * dpsi_dC;
         const Tensor<2, 3> I(unit_symmetric_tensor<3>());
+        // The library's P at an isochoric F_p against the energy.
+        PlasticState state;
+        state.F_p = deformation(0.4);
+        state.F_p /= std::cbrt(determinant(state.F_p));
+        const Tensor<2, 3> G = invert(state.F_p);
+        const Tensor<2, 3> P = law.piola_stress(F, state);
+        Tensor<2, 3>       P_energy;
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int j = 0; j < 3; ++j)
+            {
+              Tensor<2, 3> F_plus = F, F_minus = F;
+              F_plus[i][j] += h;
+              F_minus[i][j] -= h;
+              const Tensor<2, 3> F_e_plus = F_plus * G, F_e_minus = F_minus * G;
+              P_energy[i][j] =
+                (law.elastic_energy(transpose(F_e_plus) * F_e_plus) -
+                 law.elastic_energy(transpose(F_e_minus) * F_e_minus)) /
+                (2 * h);
+            }
         std::cout << "energy " << energy_name << ": M = 2 C dpsi/dC to 1e-7: "
                   << ((M - M_energy).norm() < 1e-7 * M.norm() ? "yes" : "no")
                   << ", stress free at C = I: "
                   << (law.mandel_stress(I).norm() < 1e-12 ? "yes" : "no")
+                  << ", P = dpsi_e/dF at F_p != I to 1e-7: "
+                  << ((P - P_energy).norm() < 1e-7 * P.norm() ? "yes" : "no")
                   << std::endl;
       }
       for (unsigned int h = 0; h < 3; ++h)
