@@ -3,7 +3,6 @@
 #include <deal.II/fe/fe_simplex_p.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <surfin/base/application.h>
@@ -14,6 +13,7 @@
 #include <surfin/solid/inexact_newton.h>
 #include <surfin/solid/pfem_solid.h>
 #include <surfin/solid/point_sparsity.h>
+#include <surfin/solid/tangent_solver.h>
 
 #include <algorithm>
 #include <array>
@@ -1043,31 +1043,23 @@ namespace surfin
                   inexact_newton_tolerance(parameters.gmres_tolerance,
                                            system_rhs.l2_norm(),
                                            blocks);
-                dealii::SolverControl control(parameters.gmres_iterations,
-                                              tolerance,
-                                              false,
-                                              false);
-                dealii::SolverGMRES<dealii::Vector<double>> gmres(
-                  control,
-                  // Right preconditioning: the convergence test sees the
-                  // true residual, in force units like the tolerance.
-                  dealii::SolverGMRES<dealii::Vector<double>>::AdditionalData(
-                    parameters.gmres_iterations + 2, true));
-                delta = 0;
                 try
                   {
                     const PatchCorrectedLU preconditioner(tangent_lu,
                                                           system_matrix,
                                                           patch);
-                    gmres.solve(system_matrix,
-                                delta,
-                                system_rhs,
-                                preconditioner);
+                    const unsigned int     gmres_iterations =
+                      solve_with_gmres(system_matrix,
+                                       delta,
+                                       system_rhs,
+                                       preconditioner,
+                                       parameters.gmres_iterations,
+                                       tolerance);
                     solved = true;
                     if (parameters.verbose_newton)
                       {
                         std::cout
-                          << "    GMRES with reused LU: " << control.last_step()
+                          << "    GMRES with reused LU: " << gmres_iterations
                           << " iterations";
                         if (!patch.empty())
                           std::cout << " (corrected on " << patch.size()

@@ -13,6 +13,12 @@ namespace surfin
 {
   namespace solid
   {
+    SparseLU::SparseLU(const Ordering ordering)
+        : ordering(ordering)
+    {
+    }
+
+
     SparseLU::~SparseLU()
     {
       free_numeric();
@@ -64,11 +70,13 @@ namespace surfin
       umfpack_dl_defaults(control.data());
       control[UMFPACK_IRSTEP] = 0;
       // The tangents have a symmetric pattern and are symmetric or nearly
-      // so: AMD on A + A^T with diagonal pivots (still threshold-checked)
-      // fills in and searches less than the unsymmetric strategy (measured
-      // 15 % less solve time on the 32x32 P1P1 block).
+      // so: an ordering of A + A^T with diagonal pivots (still
+      // threshold-checked) fills in and searches less than the unsymmetric
+      // strategy (measured 15 % less solve time on the 32x32 P1P1 block).
       control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
-      control[UMFPACK_ORDERING] = UMFPACK_ORDERING_AMD;
+      control[UMFPACK_ORDERING] = ordering == Ordering::nested_dissection
+                                    ? UMFPACK_ORDERING_METIS
+                                    : UMFPACK_ORDERING_AMD;
       // Pattern only (no values): see the class documentation.
       const long status = umfpack_dl_symbolic(n,
                                               n,

@@ -14,6 +14,7 @@
 #include <surfin/base/binary_io.h>
 #include <surfin/base/input_error.h>
 #include <surfin/base/interrupt.h>
+#include <surfin/solid/inexact_newton.h>
 #include <surfin/wear/block_mesh.h>
 #include <surfin/wear/sheet_rezoning.h>
 #include <surfin/wear/wear_runover.h>
@@ -82,6 +83,9 @@ namespace surfin
       material =
         std::make_unique<materials::SolidMaterial>(parameters.material);
       element = std::make_unique<solid::FBarElement<dim>>(*material);
+      tangent_solver =
+        std::make_unique<solid::TangentSolver>(parameters.linear_solver,
+                                               parameters.gmres_iterations);
       const double penalty = parameters.penalty_factor *
                              youngs_modulus(parameters.material.moduli) /
                              parameters.element_size;
@@ -159,7 +163,12 @@ namespace surfin
             if (!constraints.is_constrained(dof))
               constraints.add_line(dof);
           if (fix_master)
-            constraints.add_line(master_dof);
+            {
+              constraints.add_line(master_dof);
+              if (closing_anchor_dof != dealii::numbers::invalid_dof_index &&
+                  !constraints.is_constrained(closing_anchor_dof))
+                constraints.add_line(closing_anchor_dof);
+            }
         }
       constraints.close();
     }
@@ -219,6 +228,12 @@ namespace surfin
             master_dof = dof;
             break;
           }
+      closing_anchor_dof = dealii::numbers::invalid_dof_index;
+      if (dim == 3 && !parameters.top_fixed_in_z)
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          for (const unsigned int v : cell->vertex_indices())
+            if (cell->vertex_dof_index(v, 1) == master_dof)
+              closing_anchor_dof = cell->vertex_dof_index(v, dim - 1);
       make_constraints(periodicity, solution_constraints, false, false);
       make_constraints(periodicity, force_control_constraints, true, false);
       make_constraints(periodicity, closing_constraints, true, true);
@@ -310,9 +325,9 @@ namespace surfin
           setup_reference_geometry();
           sheet_rezoned = false;
         }
-      // Each passover pivots afresh, so that a run resumed from the restart
-      // file of a passover repeats the uninterrupted one.
-      refactoring_lu.reset();
+      // Each passover factorises afresh, so that a run resumed from the
+      // restart file of a passover repeats the uninterrupted one.
+      tangent_solver->reset();
       const unsigned int n_q = dealii::Utilities::pow(2, dim);
       accepted.solution.reinit(dof_handler.n_dofs());
       accepted.plastic.assign(triangulation.n_active_cells() * n_q,
@@ -904,7 +919,7 @@ namespace surfin
             {
               bool converged = false;
               assemble(force, rhs, true);
-              double norm = rhs.l2_norm();
+              double norm = rhs.l2_norm(), previous_norm = 0.0;
               for (unsigned int it = 0; std::isfinite(norm); ++it)
                 {
                   if (norm <= tolerance)
@@ -916,17 +931,25 @@ namespace surfin
                     break;
                   {
                     dealii::TimerOutput::Scope timer(computing_timer, "solve");
-                    if (parameters.reuse_pivots)
-                      {
-                        refactoring_lu.factorize(system_matrix);
-                        refactoring_lu.vmult(update, rhs);
-                      }
-                    else
-                      {
-                        sparse_lu.factorize(system_matrix);
-                        sparse_lu.vmult(update, rhs);
-                      }
+                    // An inexact Newton step for the iterative solver: once
+                    // the residual falls quadratically (r = C r_prev^2), the
+                    // linear residual need only be small against the next
+                    // one (see solid::inexact_newton_tolerance).
+                    std::array<solid::NewtonBlock, 2> blocks;
+                    blocks[0].residual  = norm;
+                    blocks[0].rate      = previous_norm > 0.0
+                                            ? norm / (previous_norm * previous_norm)
+                                            : 0.0;
+                    blocks[0].threshold = tolerance;
+                    tangent_solver->solve(system_matrix,
+                                          update,
+                                          rhs,
+                                          solid::inexact_newton_tolerance(
+                                            parameters.gmres_tolerance,
+                                            norm,
+                                            blocks));
                   }
+                  previous_norm = norm;
                   update *= -1.0;
                   newton_constraints->distribute(update);
                   ++newton_iterations;
@@ -1724,7 +1747,12 @@ namespace surfin
         stop_reason = "max passovers reached";
       summarise(cycles >= parameters.target_cycles - 0.5, stop_reason);
       if (parameters.print_timing)
-        computing_timer.print_summary();
+        {
+          computing_timer.print_summary();
+          std::cout << "linear solves: " << tangent_solver->n_factorisations
+                    << " factorisations, " << tangent_solver->n_gmres_iterations
+                    << " GMRES iterations with reused factors" << std::endl;
+        }
       return results;
     }
 

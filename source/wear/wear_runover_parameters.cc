@@ -194,15 +194,31 @@ namespace surfin
       prm.declare_entry(
         "linear solver",
         "automatic",
-        dealii::Patterns::Selection("automatic|KLU|UMFPACK"),
-        "Sparse LU of the Newton tangent. KLU reuses the pivots of the "
+        dealii::Patterns::Selection(
+          "automatic|KLU|UMFPACK|GMRES with reused UMFPACK"),
+        "Solver of the Newton tangent. KLU reuses the pivots of the "
         "passover's first factorisation while their growth stays within a "
         "factor of 100: for the 2d cut-out (500-900 unknowns) it takes half to "
-        "three quarters of UMFPACK's time. UMFPACK pivots afresh every time; "
-        "its supernodal kernels suit the fill-in of the 3d cut-out (2k-50k "
-        "unknowns), where KLU is several times slower "
-        "(doc/benchmarks/wear_runover_linear_solver.md). automatic: KLU in 2d, "
-        "UMFPACK in 3d.");
+        "three quarters of UMFPACK's time. UMFPACK (METIS ordering) "
+        "factorises afresh at every Newton iteration; its supernodal kernels "
+        "suit the fill-in of the 3d cut-out (2k-50k unknowns), where KLU is "
+        "several times slower. 'GMRES with reused UMFPACK' preconditions "
+        "GMRES with the UMFPACK factors of an earlier tangent and "
+        "refactorises only when GMRES needs more than 'GMRES iterations' "
+        "(doc/benchmarks/wear_runover_linear_solver.md). automatic: KLU in "
+        "2d, GMRES with reused UMFPACK in 3d.");
+      prm.declare_entry("GMRES iterations",
+                        "20",
+                        dealii::Patterns::Integer(1),
+                        "Iterations GMRES may take with reused factors before "
+                        "the tangent is factorised afresh.");
+      prm.declare_entry("GMRES tolerance",
+                        "1e-8",
+                        dealii::Patterns::Double(),
+                        "GMRES stops at this times the Newton residual, or "
+                        "earlier once Newton converges quadratically: at a "
+                        "tenth of the residual the next iterate will have "
+                        "(never looser than 1e-3 times the Newton residual).");
       prm.leave_subsection();
 
       prm.enter_subsection("output");
@@ -349,7 +365,18 @@ namespace surfin
         force_tolerance          = get_positive_double(prm, "force tolerance");
         max_cutbacks             = prm.get_integer("max cutbacks");
         const std::string solver = prm.get("linear solver");
-        reuse_pivots = solver == "KLU" || (solver == "automatic" && dim == 2);
+        using Method             = solid::TangentSolver::Method;
+        linear_solver            = solver == "KLU"       ? Method::klu
+                                   : solver == "UMFPACK" ? Method::umfpack
+                                   : solver == "automatic" && dim == 2
+                                     ? Method::klu
+                                     : Method::gmres_with_reused_umfpack;
+        gmres_iterations         = prm.get_integer("GMRES iterations");
+        gmres_tolerance          = get_positive_double(prm, "GMRES tolerance");
+        require_parameter(gmres_tolerance < 1.0,
+                          "GMRES tolerance",
+                          "must be < 1 (is " + prm.get("GMRES tolerance") +
+                            ")");
       });
       in_subsection(prm, "output", [&]() {
         output_directory = prm.get("directory");

@@ -8,12 +8,13 @@
 // - reset() makes the next factorisation choose its pivots afresh; the
 //   solution is then the same as without the reset to round-off;
 // - a singular matrix is an exception, not an abort.
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include <surfin/solid/refactoring_lu.h>
+
+#include "five_point_grid.h"
 
 #include <cmath>
 #include <iostream>
@@ -24,7 +25,7 @@ using surfin::solid::RefactoringLU;
 
 namespace
 {
-  constexpr unsigned int m = 20; // grid of m x m unknowns
+  using five_point_grid::m;
 
   /// Five-point stencil: diagonal @p diagonal, upwinded convection of
   /// strength @p convection, each entry scaled by 1 + drift sin(...).
@@ -35,23 +36,13 @@ namespace
        const double          drift)
   {
     A = 0;
-    for (unsigned int i = 0; i < m; ++i)
-      for (unsigned int j = 0; j < m; ++j)
-        {
-          const unsigned int row = i * m + j;
-          auto scaled = [&](const unsigned int col, const double value) {
-            A.set(row, col, value * (1.0 + drift * std::sin(row + 3.0 * col)));
-          };
-          scaled(row, diagonal);
-          if (i > 0)
-            scaled(row - m, -1.0 - convection);
-          if (i + 1 < m)
-            scaled(row + m, -1.0);
-          if (j > 0)
-            scaled(row - 1, -1.0 - convection);
-          if (j + 1 < m)
-            scaled(row + 1, -1.0);
-        }
+    auto scaled =
+      [&](const unsigned int row, const unsigned int col, const double value) {
+        A.set(row, col, value * (1.0 + drift * std::sin(row + 3.0 * col)));
+      };
+    for (unsigned int row = 0; row < m * m; ++row)
+      scaled(row, row, diagonal);
+    five_point_grid::for_each_off_diagonal(convection, scaled);
   }
 
   /// Nearly the permutation that swaps the unknowns (i, 2k) and (i, 2k+1):
@@ -86,23 +77,8 @@ namespace
 int
 main()
 {
-  DynamicSparsityPattern dsp(m * m);
-  for (unsigned int i = 0; i < m; ++i)
-    for (unsigned int j = 0; j < m; ++j)
-      {
-        const unsigned int row = i * m + j;
-        dsp.add(row, row);
-        if (i > 0)
-          dsp.add(row, row - m);
-        if (i + 1 < m)
-          dsp.add(row, row + m);
-        if (j > 0)
-          dsp.add(row, row - 1);
-        if (j + 1 < m)
-          dsp.add(row, row + 1);
-      }
   SparsityPattern pattern;
-  pattern.copy_from(dsp);
+  five_point_grid::make_pattern(pattern);
   SparseMatrix<double> A(pattern);
   RefactoringLU        lu;
 

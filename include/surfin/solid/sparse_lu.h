@@ -29,13 +29,25 @@ namespace surfin
      * - solves without UMFPACK's iterative refinement: the Newton iteration
      *   and GMRES correct the residual themselves, and refinement costs a
      *   matrix product and another pair of triangular solves per solve;
-     * - uses UMFPACK's symmetric strategy: AMD on A + A^T, diagonal pivots
-     *   preferred (still threshold-checked).
+     * - uses UMFPACK's symmetric strategy: a fill-reducing ordering of
+     *   A + A^T, diagonal pivots preferred (still threshold-checked).
      */
     class SparseLU
     {
     public:
-      SparseLU() = default;
+      /// How the unknowns are ordered before the factorisation.
+      enum class Ordering
+      {
+        /// Approximate minimum degree (AMD): the cheaper analysis, and the
+        /// lesser fill-in for 2d meshes.
+        minimum_degree,
+        /// METIS' nested dissection: for 3d meshes half the flops of AMD
+        /// (measured on a 49k-unknown hexahedral elasticity tangent: 1.2e11
+        /// against 2.5e11, the factorisation 2.5 times faster).
+        nested_dissection
+      };
+
+      explicit SparseLU(const Ordering ordering = Ordering::minimum_degree);
       ~SparseLU();
       SparseLU(const SparseLU &) = delete;
       SparseLU &
@@ -87,6 +99,7 @@ namespace surfin
       /// (it then solves with A^T transposed).
       SortedRows<long> rows;
 
+      Ordering                    ordering;
       void                       *symbolic = nullptr;
       void                       *numeric  = nullptr;
       std::vector<double>         control;

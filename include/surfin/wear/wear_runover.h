@@ -13,8 +13,7 @@
 #include <surfin/materials/friction_law.h>
 #include <surfin/materials/solid_material.h>
 #include <surfin/solid/fbar_element.h>
-#include <surfin/solid/refactoring_lu.h>
-#include <surfin/solid/sparse_lu.h>
+#include <surfin/solid/tangent_solver.h>
 #include <surfin/wear/elastic_tool.h>
 #include <surfin/wear/rigid_surface_contact.h>
 #include <surfin/wear/tool_surface.h>
@@ -75,11 +74,13 @@ namespace surfin
       double       grid_spacing_factor = 0.5;
 
       // solver
-      unsigned int max_newton_iterations = 25;
-      double       force_tolerance       = 1e-10;
-      unsigned int max_cutbacks          = 6;
-      /// Factorise the tangent with KLU, reusing its pivots (else UMFPACK).
-      bool reuse_pivots = true;
+      unsigned int                 max_newton_iterations = 25;
+      double                       force_tolerance       = 1e-10;
+      unsigned int                 max_cutbacks          = 6;
+      solid::TangentSolver::Method linear_solver =
+        solid::TangentSolver::Method::klu;
+      unsigned int gmres_iterations = 20;
+      double       gmres_tolerance  = 1e-8;
 
       // output
       std::string  output_directory     = "output/wear_runover";
@@ -227,6 +228,13 @@ namespace surfin
       dealii::AffineConstraints<double>            closing_constraints;
       const dealii::AffineConstraints<double>     *newton_constraints = nullptr;
       dealii::types::global_dof_index              master_dof         = 0;
+      /// In 3d with the top free in z: the master vertex's u_z, held while
+      /// the contact is closed. Until friction acts the sheet's translation
+      /// in z has no stiffness; the direct solve lets round-off choose it,
+      /// GMRES with reused factors amplifies that round-off into a drift of
+      /// the sheet (invalid_dof_index otherwise).
+      dealii::types::global_dof_index closing_anchor_dof =
+        dealii::numbers::invalid_dof_index;
       std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs,
         top_z_dofs;
       std::vector<bool> is_x_dof, is_y_dof;
@@ -269,9 +277,8 @@ namespace surfin
       /// The F-bar shape gradients of every cell on the reference mesh: the
       /// sheet is total Lagrangian between rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
-      /// LU factors of the Newton tangent ('solver/linear solver').
-      solid::RefactoringLU                   refactoring_lu;
-      solid::SparseLU                        sparse_lu;
+      /// The Newton tangent's solves ('solver/linear solver').
+      std::unique_ptr<solid::TangentSolver>  tangent_solver;
       std::vector<ContactPointResponse<dim>> responses;
 
       /// Forces of the last assembly: the contact force on the sheet and
