@@ -53,7 +53,8 @@ namespace surfin
      * - UMFPACK, factorised afresh at every solve (SparseLU);
      * - GMRES preconditioned by the UMFPACK factors of an earlier tangent,
      *   refactorised only when GMRES does not reach the tolerance within its
-     *   iteration budget. For 3d systems a factorisation costs some fifty
+     *   iteration budget or its answer's true residual exceeds twice the
+     *   tolerance. For 3d systems a factorisation costs some fifty
      *   preconditioner applications (49k unknowns: 3.5 s against 0.07 s),
      *   and the tangents of successive Newton iterations and increments
      *   differ little where the contact set and the plastic zone do not
