@@ -60,6 +60,25 @@ namespace
         }
     return std::sqrt(err / norm);
   }
+
+
+  /// d f / d X_ij by central differences (step 1e-6) of the scalar @p f.
+  template <typename Function>
+  Tensor<2, 3>
+  central_difference(const Function &f, const Tensor<2, 3> &X)
+  {
+    const double h = 1e-6;
+    Tensor<2, 3> derivative;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        {
+          Tensor<2, 3> X_plus = X, X_minus = X;
+          X_plus[i][j] += h;
+          X_minus[i][j] -= h;
+          derivative[i][j] = (f(X_plus) - f(X_minus)) / (2 * h);
+        }
+    return derivative;
+  }
 } // namespace
 
 int
@@ -75,43 +94,26 @@ main()
       // Mandel stress against the derivative of the energy.
       {
         const J2Plasticity law(energy, 164.2, 79.7, laws[0]);
-        Tensor<2, 3>       F = deformation(1.5);
-        F[2][2]              = 1.08;
-        const Tensor<2, 3> C = transpose(F) * F;
-        const Tensor<2, 3> M = law.mandel_stress(C);
-        const double       h = 1e-6;
-        Tensor<2, 3>       dpsi_dC;
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = 0; j < 3; ++j)
-            {
-              Tensor<2, 3> C_plus = C, C_minus = C;
-              C_plus[i][j] += h;
-              C_minus[i][j] -= h;
-              dpsi_dC[i][j] =
-                (law.elastic_energy(C_plus) - law.elastic_energy(C_minus)) /
-                (2 * h);
-            }
+        Tensor<2, 3>       F       = deformation(1.5);
+        F[2][2]                    = 1.08;
+        const Tensor<2, 3> C       = transpose(F) * F;
+        const Tensor<2, 3> M       = law.mandel_stress(C);
+        const Tensor<2, 3> dpsi_dC = central_difference(
+          [&](const Tensor<2, 3> &X) { return law.elastic_energy(X); }, C);
         const Tensor<2, 3> M_energy = 2.0 * C * dpsi_dC;
         const Tensor<2, 3> I(unit_symmetric_tensor<3>());
         // The library's P at an isochoric F_p against the energy.
         PlasticState state;
         state.F_p = deformation(0.4);
         state.F_p /= std::cbrt(determinant(state.F_p));
-        const Tensor<2, 3> G = invert(state.F_p);
-        const Tensor<2, 3> P = law.piola_stress(F, state);
-        Tensor<2, 3>       P_energy;
-        for (unsigned int i = 0; i < 3; ++i)
-          for (unsigned int j = 0; j < 3; ++j)
-            {
-              Tensor<2, 3> F_plus = F, F_minus = F;
-              F_plus[i][j] += h;
-              F_minus[i][j] -= h;
-              const Tensor<2, 3> F_e_plus = F_plus * G, F_e_minus = F_minus * G;
-              P_energy[i][j] =
-                (law.elastic_energy(transpose(F_e_plus) * F_e_plus) -
-                 law.elastic_energy(transpose(F_e_minus) * F_e_minus)) /
-                (2 * h);
-            }
+        const Tensor<2, 3> G        = invert(state.F_p);
+        const Tensor<2, 3> P        = law.piola_stress(F, state);
+        const Tensor<2, 3> P_energy = central_difference(
+          [&](const Tensor<2, 3> &X) {
+            const Tensor<2, 3> F_e = X * G;
+            return law.elastic_energy(transpose(F_e) * F_e);
+          },
+          F);
         std::cout << "energy " << energy_name << ": M = 2 C dpsi/dC to 1e-7: "
                   << ((M - M_energy).norm() < 1e-7 * M.norm() ? "yes" : "no")
                   << ", stress free at C = I: "
