@@ -5,15 +5,16 @@ The first passover of parameter_files/wear_runover/sinusoid_0deg_2d.prm at
 l_e = 10 and 7 um and of sinusoid_45deg_3d.prm at l_e = 40 and 25 um, and the
 start of the 45 deg passover at l_e = 10 um (closing, loading and a drag of
 0.05 periods, averaged over that drag), each with 'solver/linear solver' =
-KLU, UMFPACK and GMRES with reused UMFPACK, alternated case by case and
-repeated (Release; the assembly threaded on all cores; the solves serial).
+KLU, UMFPACK, GMRES with reused UMFPACK and GMRES with AMG, alternated case
+by case and repeated (Release; the assembly threaded on all cores; the solves serial).
 Reports the wall time of the run and of its linear solves (medians of the
 repetitions), the Newton iterations and mu_x, and writes
 doc/benchmarks/wear_runover_linear_solver.md. KLU and UMFPACK are exact LU
 factorisations, GMRES solves to 1e-8 of the Newton residual; they differ in
 round-off, which can move the perfectly plastic path by some Newton
 iterations. KLU is left out where it takes minutes per case (3d at 25 and 10
-um; measured at 25 um before: 144 s against UMFPACK's 35 s).
+um; measured at 25 um before: 144 s against UMFPACK's 35 s), and UMFPACK at
+10 um (643 s there on 2026-12-24, against 397 s with reused factors).
 
 Usage: wear_runover_linear_solver.py [--binary build/bin/wear_runover] [--repeat 3]"""
 import argparse
@@ -25,14 +26,14 @@ from wear_runover_runs import run_first_passover
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENES = os.path.join(ROOT, "parameter_files/wear_runover")
-ALL = ("KLU", "UMFPACK", "GMRES with reused UMFPACK")
+ALL = ("KLU", "UMFPACK", "GMRES with reused UMFPACK", "GMRES with AMG")
 START_OF_DRAG = ["load/drag periods=0.05", "load/average from=0", "load/average to=0.05"]
 # (scene, l_e, solvers, extra settings, what is run)
 CASES = [("sinusoid_0deg_2d.prm", 0.010, ALL, [], "passover"),
          ("sinusoid_0deg_2d.prm", 0.007, ALL, [], "passover"),
          ("sinusoid_45deg_3d.prm", 0.040, ALL, [], "passover"),
          ("sinusoid_45deg_3d.prm", 0.025, ALL[1:], [], "passover"),
-         ("sinusoid_45deg_3d.prm", 0.010, ALL[1:], START_OF_DRAG, "drag of 0.05 periods")]
+         ("sinusoid_45deg_3d.prm", 0.010, ALL[2:], START_OF_DRAG, "drag of 0.05 periods")]
 
 
 def main():
@@ -74,9 +75,11 @@ def main():
                 "0 deg 2d and the 45 deg 3d sinusoid scenes, and at l_e = 10 um in 3d its start (closing, "
                 "loading, a drag of 0.05 periods), with `solver/linear solver` = KLU (pivots of the "
                 "passover's first factorisation reused while their growth stays within a factor of 100), "
-                "UMFPACK (METIS ordering, factorised afresh at every Newton iteration) and GMRES with reused "
+                "UMFPACK (METIS ordering, factorised afresh at every Newton iteration), GMRES with reused "
                 "UMFPACK (the factors of an earlier tangent precondition GMRES; refactorised when GMRES needs "
-                "more than 20 iterations or its true residual misses the tolerance), alternated case by case "
+                "more than 20 iterations or its true residual misses the tolerance) and GMRES with AMG "
+                "(Trilinos ML smoothed aggregation, the translations as near null space, the hierarchy of "
+                "an earlier tangent rebuilt when GMRES needs more than 100 iterations), alternated case by case "
                 "in one run (Release, the assembly threaded on the 2 cores, the solves serial). Times are "
                 "medians over the repetitions.\n\n"
                 "| scene | l_e [um] | unknowns | run | solver | runs | wall time [s] | of it linear solves [s] "

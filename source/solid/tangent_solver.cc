@@ -1,4 +1,8 @@
+#include <deal.II/base/mpi.h>
+
 #include <surfin/solid/tangent_solver.h>
+
+#include <stdexcept>
 
 namespace surfin
 {
@@ -11,9 +15,29 @@ namespace surfin
     {
       if (method == Method::klu)
         klu = std::make_unique<RefactoringLU>();
+      else if (method == Method::gmres_with_amg)
+        {
+          if (!dealii::Utilities::MPI::job_supports_mpi())
+            throw std::logic_error(
+              "TangentSolver: GMRES with AMG needs MPI initialised");
+          // ML's smoothed aggregation as deal.II sets it up by default
+          // (Chebyshev smoother, two sweeps): a threshold of 0.02 or 0, three
+          // sweeps or Gauss-Seidel changed the GMRES iterations of the 25 um
+          // 3d passover by less than 7 %.
+          amg = std::make_unique<dealii::TrilinosWrappers::PreconditionAMG>();
+        }
       else
         umfpack =
           std::make_unique<SparseLU>(SparseLU::Ordering::nested_dissection);
+    }
+
+
+    void
+    TangentSolver::set_near_null_space(
+      const std::vector<std::vector<bool>> &modes)
+    {
+      amg_data.constant_modes = modes;
+      factors_valid           = false;
     }
 
 
@@ -26,6 +50,36 @@ namespace surfin
     }
 
 
+    bool
+    TangentSolver::solve_with_preconditioner(
+      const dealii::SparseMatrix<double> &matrix,
+      dealii::Vector<double>             &x,
+      const dealii::Vector<double>       &rhs,
+      const double                        tolerance,
+      const unsigned int                  max_iterations)
+    {
+      try
+        {
+          n_gmres_iterations +=
+            amg ? solve_with_gmres(
+                    matrix, x, rhs, *amg, max_iterations, tolerance)
+                : solve_with_gmres(
+                    matrix, x, rhs, *umfpack, max_iterations, tolerance);
+        }
+      catch (const dealii::SolverControl::NoConvergence &)
+        {
+          n_gmres_iterations += max_iterations;
+          return false;
+        }
+      // GMRES tests the residual of its own recurrence. With the factors
+      // of a nearly singular earlier tangent (a body that floats before the
+      // contact closes) the preconditioned solution amplifies round-off,
+      // and the true residual can be far above that estimate.
+      residual.reinit(rhs.size(), true);
+      return matrix.residual(residual, x, rhs) <= 2.0 * tolerance;
+    }
+
+
     void
     TangentSolver::solve(const dealii::SparseMatrix<double> &matrix,
                          dealii::Vector<double>             &x,
@@ -35,36 +89,35 @@ namespace surfin
       if (method == Method::klu)
         {
           klu->factorize(matrix);
-          ++n_factorisations;
+          ++n_setups;
           klu->vmult(x, rhs);
           return;
         }
-      if (method == Method::gmres_with_reused_umfpack && factors_valid &&
-          max_gmres_iterations > 0)
-        {
-          try
-            {
-              n_gmres_iterations += solve_with_gmres(
-                matrix, x, rhs, *umfpack, max_gmres_iterations, tolerance);
-              // GMRES tests the residual of its own recurrence. With the
-              // factors of a nearly singular earlier tangent (a body that
-              // floats before the contact closes) the preconditioned
-              // solution amplifies round-off, and the true residual can be
-              // far above that estimate: then factorise afresh.
-              residual.reinit(rhs.size(), true);
-              if (matrix.residual(residual, x, rhs) <= 2.0 * tolerance)
-                return;
-            }
-          catch (const dealii::SolverControl::NoConvergence &)
-            {
-              n_gmres_iterations += max_gmres_iterations;
-            }
-        }
+      const bool iterative = method == Method::gmres_with_reused_umfpack ||
+                             method == Method::gmres_with_amg;
+      if (iterative && factors_valid && max_gmres_iterations > 0 &&
+          solve_with_preconditioner(
+            matrix, x, rhs, tolerance, max_gmres_iterations))
+        return;
+
       factors_valid = false;
-      umfpack->factorize(matrix);
-      ++n_factorisations;
+      if (amg)
+        amg->initialize(matrix, amg_data);
+      else
+        umfpack->factorize(matrix);
+      ++n_setups;
       factors_valid = true;
-      umfpack->vmult(x, rhs);
+      if (umfpack)
+        umfpack->vmult(x, rhs);
+      else if (!solve_with_preconditioner(matrix,
+                                          x,
+                                          rhs,
+                                          tolerance,
+                                          fresh_budget * max_gmres_iterations))
+        throw std::runtime_error(
+          "GMRES with a fresh multigrid hierarchy did not reach the "
+          "tolerance within " +
+          std::to_string(fresh_budget * max_gmres_iterations) + " iterations");
     }
   } // namespace solid
 } // namespace surfin

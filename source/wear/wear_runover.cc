@@ -83,9 +83,6 @@ namespace surfin
       material =
         std::make_unique<materials::SolidMaterial>(parameters.material);
       element = std::make_unique<solid::FBarElement<dim>>(*material);
-      tangent_solver =
-        std::make_unique<solid::TangentSolver>(parameters.linear_solver,
-                                               parameters.gmres_iterations);
       const double penalty = parameters.penalty_factor *
                              youngs_modulus(parameters.material.moduli) /
                              parameters.element_size;
@@ -246,6 +243,24 @@ namespace surfin
                                               false);
       sparsity_pattern.copy_from(dsp);
       system_matrix.reinit(sparsity_pattern);
+
+      // 'solver/linear solver = automatic': see its documentation.
+      using Method  = solid::TangentSolver::Method;
+      linear_solver = parameters.linear_solver.value_or(
+        dim == 2                       ? Method::klu
+        : dof_handler.n_dofs() < 10000 ? Method::gmres_with_reused_umfpack
+                                       : Method::gmres_with_amg);
+      const unsigned int gmres_iterations =
+        parameters.gmres_iterations > 0           ? parameters.gmres_iterations
+        : linear_solver == Method::gmres_with_amg ? 100
+                                                  : 20;
+      tangent_solver =
+        std::make_unique<solid::TangentSolver>(linear_solver, gmres_iterations);
+      std::vector<std::vector<bool>> translations;
+      dealii::DoFTools::extract_constant_modes(dof_handler,
+                                               dealii::ComponentMask(dim, true),
+                                               translations);
+      tangent_solver->set_near_null_space(translations);
 
       setup_reference_geometry();
     }
@@ -1749,9 +1764,13 @@ namespace surfin
       if (parameters.print_timing)
         {
           computing_timer.print_summary();
-          std::cout << "linear solves: " << tangent_solver->n_factorisations
-                    << " factorisations, " << tangent_solver->n_gmres_iterations
-                    << " GMRES iterations with reused factors" << std::endl;
+          std::cout << "linear solves: " << tangent_solver->n_setups
+                    << (linear_solver ==
+                            solid::TangentSolver::Method::gmres_with_amg
+                          ? " AMG hierarchies built, "
+                          : " factorisations, ")
+                    << tangent_solver->n_gmres_iterations << " GMRES iterations"
+                    << std::endl;
         }
       return results;
     }

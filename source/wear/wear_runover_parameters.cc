@@ -195,7 +195,7 @@ namespace surfin
         "linear solver",
         "automatic",
         dealii::Patterns::Selection(
-          "automatic|KLU|UMFPACK|GMRES with reused UMFPACK"),
+          "automatic|KLU|UMFPACK|GMRES with reused UMFPACK|GMRES with AMG"),
         "Solver of the Newton tangent. KLU reuses the pivots of the "
         "passover's first factorisation while their growth stays within a "
         "factor of 100: for the 2d cut-out (500-900 unknowns) it takes half to "
@@ -204,14 +204,23 @@ namespace surfin
         "suit the fill-in of the 3d cut-out (2k-50k unknowns), where KLU is "
         "several times slower. 'GMRES with reused UMFPACK' preconditions "
         "GMRES with the UMFPACK factors of an earlier tangent and "
-        "refactorises only when GMRES needs more than 'GMRES iterations' "
+        "refactorises only when GMRES needs more than 'GMRES iterations'. "
+        "'GMRES with AMG' preconditions GMRES with Trilinos ML's algebraic "
+        "multigrid (smoothed aggregation, the translations as near null "
+        "space), its hierarchy rebuilt on the same terms; at l_e = 10 um in 3d "
+        "it solves in about half the time of the reused factors "
         "(doc/benchmarks/wear_runover_linear_solver.md). automatic: KLU in "
-        "2d, GMRES with reused UMFPACK in 3d.");
+        "2d; in 3d GMRES with reused UMFPACK below 10000 unknowns (at 5376 "
+        "both GMRES methods take the same time, at 1800 AMG is 1.5 times "
+        "slower), GMRES with AMG above.");
       prm.declare_entry("GMRES iterations",
-                        "20",
-                        dealii::Patterns::Integer(1),
-                        "Iterations GMRES may take with reused factors before "
-                        "the tangent is factorised afresh.");
+                        "0",
+                        dealii::Patterns::Integer(0),
+                        "Iterations GMRES may take with reused factors or a "
+                        "reused multigrid hierarchy before the tangent is "
+                        "factorised or the hierarchy rebuilt (a fresh "
+                        "hierarchy may take ten times as many). 0: 20 with "
+                        "reused UMFPACK, 100 with AMG.");
       prm.declare_entry("GMRES tolerance",
                         "1e-8",
                         dealii::Patterns::Double(),
@@ -366,13 +375,17 @@ namespace surfin
         max_cutbacks             = prm.get_integer("max cutbacks");
         const std::string solver = prm.get("linear solver");
         using Method             = solid::TangentSolver::Method;
-        linear_solver            = solver == "KLU"       ? Method::klu
-                                   : solver == "UMFPACK" ? Method::umfpack
-                                   : solver == "automatic" && dim == 2
-                                     ? Method::klu
-                                     : Method::gmres_with_reused_umfpack;
-        gmres_iterations         = prm.get_integer("GMRES iterations");
-        gmres_tolerance          = get_positive_double(prm, "GMRES tolerance");
+        linear_solver.reset();
+        if (solver == "KLU")
+          linear_solver = Method::klu;
+        else if (solver == "UMFPACK")
+          linear_solver = Method::umfpack;
+        else if (solver == "GMRES with reused UMFPACK")
+          linear_solver = Method::gmres_with_reused_umfpack;
+        else if (solver == "GMRES with AMG")
+          linear_solver = Method::gmres_with_amg;
+        gmres_iterations = prm.get_integer("GMRES iterations");
+        gmres_tolerance  = get_positive_double(prm, "GMRES tolerance");
         require_parameter(gmres_tolerance < 1.0,
                           "GMRES tolerance",
                           "must be < 1 (is " + prm.get("GMRES tolerance") +

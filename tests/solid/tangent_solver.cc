@@ -15,6 +15,12 @@
 //   factorises afresh, so the answer meets the tolerance;
 // - reset() makes the next solve factorise;
 // - a singular matrix is an exception, for every method.
+// GMRES with AMG (Trilinos ML, the constants as the near null space) solves
+// the drifted matrices with the hierarchy of the first, builds a fresh one
+// when the reversed convection exceeds the budget, meets the tolerance each
+// time, and reports a failed solve as an exception.
+#include <deal.II/base/mpi.h>
+
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
@@ -77,9 +83,10 @@ namespace
 } // namespace
 
 int
-main()
+main(int argc, char **argv)
 {
-  SparsityPattern pattern;
+  Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  SparsityPattern                  pattern;
   five_point_grid::make_pattern(pattern);
   SparseMatrix<double> A(pattern);
   const double         tolerance = 1e-10;
@@ -99,7 +106,7 @@ main()
           const double r = relative_residual(solver, A, tolerance);
           std::cout << "  drift " << drift
                     << ": residual below the tolerance: " << below(r, tolerance)
-                    << ", factorisations " << solver.n_factorisations
+                    << ", factorisations " << solver.n_setups
                     << ", GMRES iterations > 0: "
                     << (solver.n_gmres_iterations > 0 ? "yes" : "no")
                     << std::endl;
@@ -107,12 +114,11 @@ main()
 
       // Convection reversed: the old factors are unfit.
       fill(A, 0.5, -0.9, 0.0);
-      const unsigned int before = solver.n_factorisations;
+      const unsigned int before = solver.n_setups;
       const double       r      = relative_residual(solver, A, tolerance);
       std::cout << "  convection reversed: residual to round-off: "
                 << below(r, 1e-12) << ", factorised afresh: "
-                << (solver.n_factorisations > before ? "yes" : "no")
-                << std::endl;
+                << (solver.n_setups > before ? "yes" : "no") << std::endl;
 
       // Factors of a nearly singular matrix, then a regular one.
       solver.reset();
@@ -125,10 +131,10 @@ main()
                 << std::endl;
 
       solver.reset();
-      const unsigned int before_reset = solver.n_factorisations;
+      const unsigned int before_reset = solver.n_setups;
       relative_residual(solver, A, tolerance);
       std::cout << "  reset: the next solve factorises: "
-                << (solver.n_factorisations == before_reset + 1 ? "yes" : "no")
+                << (solver.n_setups == before_reset + 1 ? "yes" : "no")
                 << std::endl;
 
       // A zero row.
@@ -145,5 +151,37 @@ main()
         {
           std::cout << "  singular matrix: " << e.what() << std::endl;
         }
+    }
+
+  TangentSolver amg(TangentSolver::Method::gmres_with_amg, 40);
+  amg.set_near_null_space({std::vector<bool>(m * m, true)});
+  std::cout << "GMRES with AMG" << std::endl;
+  for (const double drift : {0.0, 0.01, 0.03, 0.05})
+    {
+      fill(A, 0.5, 0.5, drift);
+      const double r = relative_residual(amg, A, tolerance);
+      std::cout << "  drift " << drift
+                << ": residual below the tolerance: " << below(r, tolerance)
+                << ", hierarchies built " << amg.n_setups << std::endl;
+    }
+  fill(A, 0.5, -0.9, 0.0);
+  std::cout << "  convection reversed: residual below the tolerance: "
+            << below(relative_residual(amg, A, tolerance), tolerance)
+            << ", hierarchies built " << amg.n_setups << std::endl;
+  amg.reset();
+  const unsigned int before_reset = amg.n_setups;
+  relative_residual(amg, A, tolerance);
+  std::cout << "  reset: the next solve builds a hierarchy: "
+            << (amg.n_setups == before_reset + 1 ? "yes" : "no") << std::endl;
+  // A tolerance no solver meets: a fresh hierarchy's failure is an
+  // exception, not a wrong answer.
+  try
+    {
+      relative_residual(amg, A, 1e-30);
+      std::cout << "  unreachable tolerance: no exception" << std::endl;
+    }
+  catch (const std::runtime_error &e)
+    {
+      std::cout << "  unreachable tolerance: " << e.what() << std::endl;
     }
 }

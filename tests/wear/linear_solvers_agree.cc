@@ -14,7 +14,10 @@
 // factors let the sheet drift and needed 3.8 times the Newton iterations
 // of the direct solve over a passover (661 against 175, with 18 cut-backs);
 // with the top's master vertex held in z while closing, both take the same
-// path: mu_x to 1e-6 and Newton iterations within 10 %.
+// path: mu_x to 1e-6 and Newton iterations within 10 %. GMRES with AMG
+// (Trilinos ML, MPI initialised for Epetra) takes the same path as well.
+#include <deal.II/base/mpi.h>
+
 #include "wear_test_tools.h"
 
 #include <cmath>
@@ -55,12 +58,13 @@ run_3d(const std::string &solver, const std::string &folder)
 }
 
 int
-main()
+main(int argc, char **argv)
 {
-  std::ofstream out("output");
-  const auto    klu     = run("KLU", "klu");
-  const auto    umfpack = run("UMFPACK", "umfpack");
-  const auto    gmres   = run("GMRES with reused UMFPACK", "gmres");
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::ofstream                            out("output");
+  const auto                               klu     = run("KLU", "klu");
+  const auto                               umfpack = run("UMFPACK", "umfpack");
+  const auto gmres = run("GMRES with reused UMFPACK", "gmres");
   auto close = [](const double a, const double b, const double tolerance) {
     return std::abs(a - b) <= tolerance * std::abs(b) ? "yes" : "no";
   };
@@ -76,11 +80,16 @@ main()
       << close(gmres.volume_per_cycle, klu.volume_per_cycle, 1e-8) << '\n';
   const auto umfpack_3d = run_3d("UMFPACK", "umfpack");
   const auto gmres_3d   = run_3d("GMRES with reused UMFPACK", "gmres");
-  out << "3d, 45 deg sinusoid: mu_x the same to 1e-6: "
-      << close(gmres_3d.mu_x, umfpack_3d.mu_x, 1e-6)
-      << ", Newton iterations within 10 %: "
-      << close(gmres_3d.newton_iterations, umfpack_3d.newton_iterations, 0.1)
-      << '\n';
+  const auto amg_3d     = run_3d("GMRES with AMG", "amg");
+  for (const auto &[name, result] :
+       {std::make_pair("GMRES with reused UMFPACK", gmres_3d),
+        std::make_pair("GMRES with AMG", amg_3d)})
+    out << "3d, 45 deg sinusoid, " << name
+        << " against UMFPACK: mu_x the same to 1e-6: "
+        << close(result.mu_x, umfpack_3d.mu_x, 1e-6)
+        << ", Newton iterations within 10 %: "
+        << close(result.newton_iterations, umfpack_3d.newton_iterations, 0.1)
+        << '\n';
   std::cout << std::setprecision(15);
   for (const auto &[name, result] : {std::make_pair("KLU", klu),
                                      std::make_pair("UMFPACK", umfpack),
@@ -91,5 +100,6 @@ main()
   std::cout << "3d UMFPACK: mu_x " << umfpack_3d.mu_x << " Newton "
             << umfpack_3d.newton_iterations << "\n3d GMRES: mu_x "
             << gmres_3d.mu_x << " Newton " << gmres_3d.newton_iterations
-            << std::endl;
+            << "\n3d AMG: mu_x " << amg_3d.mu_x << " Newton "
+            << amg_3d.newton_iterations << std::endl;
 }

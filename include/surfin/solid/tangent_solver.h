@@ -4,6 +4,7 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/vector.h>
 
 #include <surfin/solid/refactoring_lu.h>
@@ -47,7 +48,7 @@ namespace surfin
 
     /**
      * The linear solves of a Newton iteration on one sparsity pattern, by
-     * one of three methods:
+     * one of four methods:
      * - KLU, reusing the pivots of the first factorisation (RefactoringLU):
      *   the fastest for small 2d systems;
      * - UMFPACK, factorised afresh at every solve (SparseLU);
@@ -58,7 +59,14 @@ namespace surfin
      *   preconditioner applications (49k unknowns: 3.5 s against 0.07 s),
      *   and the tangents of successive Newton iterations and increments
      *   differ little where the contact set and the plastic zone do not
-     *   change.
+     *   change;
+     * - GMRES preconditioned by algebraic multigrid (Trilinos ML, smoothed
+     *   aggregation with the near null space set by set_near_null_space()),
+     *   its hierarchy built from an earlier tangent and rebuilt on the same
+     *   terms as the factors above. Its cost grows about linearly with the
+     *   unknowns, a 3d factorisation's much faster: at 49k unknowns a
+     *   hierarchy costs 0.35 s and a GMRES iteration 10 ms. Needs MPI
+     * initialised (Epetra).
      *
      * What is factorised depends only on the matrices since the last
      * reset(): a caller that must repeat itself bit for bit from a restart
@@ -71,11 +79,12 @@ namespace surfin
       {
         klu,
         umfpack,
-        gmres_with_reused_umfpack
+        gmres_with_reused_umfpack,
+        gmres_with_amg
       };
 
       /// @p max_gmres_iterations: the budget of GMRES before it refactorises
-      /// (used by Method::gmres_with_reused_umfpack only).
+      /// or rebuilds the multigrid hierarchy (used by the GMRES methods only).
       TangentSolver(const Method       method,
                     const unsigned int max_gmres_iterations);
 
@@ -83,7 +92,8 @@ namespace surfin
        * Solve @p matrix @p x = @p rhs. The direct methods solve exactly (up
        * to round-off); GMRES stops once |rhs - matrix x| <= @p tolerance.
        * Throws std::runtime_error if a factorisation finds the matrix
-       * singular.
+       * singular, or GMRES with a fresh multigrid hierarchy misses the
+       * tolerance.
        */
       void
       solve(const dealii::SparseMatrix<double> &matrix,
@@ -91,26 +101,52 @@ namespace surfin
             const dealii::Vector<double>       &rhs,
             const double                        tolerance);
 
+      /// The near null space of the matrices for multigrid: per mode, which
+      /// unknowns it moves. For a periodic cut-out these are the
+      /// translations (dealii::DoFTools::extract_constant_modes()); rotations
+      /// are not, periodicity forbids them (adding them measurably slowed
+      /// GMRES).
+      void
+      set_near_null_space(const std::vector<std::vector<bool>> &modes);
+
       /// Forget the factors (and KLU's pivots): the next solve factorises
       /// afresh.
       void
       reset();
 
-      /// Counts since construction: factorisations, and GMRES iterations of
-      /// the solves with reused factors.
-      unsigned int n_factorisations = 0, n_gmres_iterations = 0;
+      /// Counts since construction: factorisations (or multigrid hierarchies
+      /// built), and GMRES iterations.
+      unsigned int n_setups = 0, n_gmres_iterations = 0;
 
     private:
+      /// GMRES on @p matrix with the current factors or hierarchy as the
+      /// preconditioner; whether it met @p tolerance (true residual) within
+      /// @p max_iterations.
+      bool
+      solve_with_preconditioner(const dealii::SparseMatrix<double> &matrix,
+                                dealii::Vector<double>             &x,
+                                const dealii::Vector<double>       &rhs,
+                                const double                        tolerance,
+                                const unsigned int max_iterations);
+
+      /// A fresh multigrid hierarchy may take this many times the budget of
+      /// a reused one before the solve counts as failed: the budget bounds
+      /// the cost of an outdated hierarchy, not that of a fresh one.
+      static constexpr unsigned int fresh_budget = 10;
+
       const Method       method;
       const unsigned int max_gmres_iterations;
-      /// The LU objects of the method (the other stays empty).
-      std::unique_ptr<RefactoringLU> klu;
-      std::unique_ptr<SparseLU>      umfpack;
-      /// Whether umfpack holds factors of an earlier matrix of the pattern
-      /// that the next solve may reuse.
+      /// The LU or multigrid object of the method (the others stay empty).
+      std::unique_ptr<RefactoringLU>                             klu;
+      std::unique_ptr<SparseLU>                                  umfpack;
+      std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> amg;
+      dealii::TrilinosWrappers::PreconditionAMG::AdditionalData  amg_data;
+      /// Whether umfpack or amg holds factors of an earlier matrix of the
+      /// pattern that the next solve may reuse.
       bool                   factors_valid = false;
       dealii::Vector<double> residual;
     };
+
   } // namespace solid
 } // namespace surfin
 

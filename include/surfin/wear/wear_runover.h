@@ -19,6 +19,7 @@
 #include <surfin/wear/tool_surface.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,12 +75,13 @@ namespace surfin
       double       grid_spacing_factor = 0.5;
 
       // solver
-      unsigned int                 max_newton_iterations = 25;
-      double                       force_tolerance       = 1e-10;
-      unsigned int                 max_cutbacks          = 6;
-      solid::TangentSolver::Method linear_solver =
-        solid::TangentSolver::Method::klu;
-      unsigned int gmres_iterations = 20;
+      unsigned int max_newton_iterations = 25;
+      double       force_tolerance       = 1e-10;
+      unsigned int max_cutbacks          = 6;
+      /// Empty: automatic (chosen by the dimension and the unknowns).
+      std::optional<solid::TangentSolver::Method> linear_solver;
+      /// 0: the method's default.
+      unsigned int gmres_iterations = 0;
       double       gmres_tolerance  = 1e-8;
 
       // output
@@ -223,11 +225,11 @@ namespace surfin
       /// Newton updates under force control, and with the master fixed too
       /// while the contact is closed by a displacement. All built once by
       /// setup_system(); newton_constraints points at the one in use.
-      dealii::AffineConstraints<double>            solution_constraints;
-      dealii::AffineConstraints<double>            force_control_constraints;
-      dealii::AffineConstraints<double>            closing_constraints;
-      const dealii::AffineConstraints<double>     *newton_constraints = nullptr;
-      dealii::types::global_dof_index              master_dof         = 0;
+      dealii::AffineConstraints<double>        solution_constraints;
+      dealii::AffineConstraints<double>        force_control_constraints;
+      dealii::AffineConstraints<double>        closing_constraints;
+      const dealii::AffineConstraints<double> *newton_constraints = nullptr;
+      dealii::types::global_dof_index          master_dof         = 0;
       /// In 3d with the top free in z: the master vertex's u_z, held while
       /// the contact is closed. Until friction acts the sheet's translation
       /// in z has no stiffness; the direct solve lets round-off choose it,
@@ -277,7 +279,10 @@ namespace surfin
       /// The F-bar shape gradients of every cell on the reference mesh: the
       /// sheet is total Lagrangian between rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
-      /// The Newton tangent's solves ('solver/linear solver').
+      /// The Newton tangent's solves ('solver/linear solver', automatic
+      /// resolved).
+      solid::TangentSolver::Method linear_solver =
+        solid::TangentSolver::Method::klu;
       std::unique_ptr<solid::TangentSolver>  tangent_solver;
       std::vector<ContactPointResponse<dim>> responses;
 
