@@ -4,14 +4,15 @@
 The first passover of parameter_files/wear_runover/sinusoid_45deg_3d.prm at
 the sliding angles 0, 22.5, 45, 67.5 and 90 deg, with the top of the sheet
 free in z (the issue's condition, which makes the net lateral force vanish)
-and fixed in z (the top takes a lateral reaction). Reports mu_x, mu_z,
-alpha_res and the cost (Release, the assembly threaded on all cores) and writes
-doc/benchmarks/wear_runover_angle_study.{md,png}. The element size is a
-parameter: the thesis' l_e = 10 um takes hours per 3d passover with the
-present solver (see doc/wear_runover.md), so the default is a coarse 25 um.
+and fixed in z (the top takes a lateral reaction), or one of the two. Reports
+mu_x, mu_z, alpha_res and the cost (Release, the assembly threaded on all
+cores) and writes doc/benchmarks/wear_runover_angle_study_<l_e>um.{md,png}.
+The element size is a parameter: at the thesis' l_e = 10 um a 45 deg passover
+takes 9 minutes, the 22.5 and 67.5 deg cut-outs are larger, so the default is
+a coarser 20 um.
 
 Usage: wear_runover_angle_study.py [--binary build/bin/wear_runover]
-                                   [--element-size 0.025]"""
+                                   [--element-size 0.02] [--top free|fixed|both]"""
 import argparse
 import os
 import tempfile
@@ -41,13 +42,16 @@ def run(binary, folder, angle, top, element_size):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/wear_runover"))
-    parser.add_argument("--element-size", type=float, default=0.025)
+    parser.add_argument("--element-size", type=float, default=0.02)
+    parser.add_argument("--top", choices=("free", "fixed", "both"), default="both")
     options = parser.parse_args()
     h = options.element_size
+    top_conditions = TOP_CONDITIONS if options.top == "both" else (options.top,)
+    name = f"wear_runover_angle_study_{1000 * h:.0f}um"
 
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
-        for top in TOP_CONDITIONS:
+        for top in top_conditions:
             for angle in ANGLES:
                 result = run(options.binary, os.path.join(tmp, f"{angle}-{top}"), angle, top, h)
                 results[(angle, top)] = result
@@ -60,7 +64,7 @@ def main():
     out = os.path.join(ROOT, "doc", "benchmarks")
     os.makedirs(out, exist_ok=True)
     fig, (ax, ax_cost) = plt.subplots(1, 2, figsize=(11, 4.5))
-    for top, marker in zip(TOP_CONDITIONS, ("o", "s")):
+    for top, marker in zip(top_conditions, ("o", "s")):
         done = [(a, results[(a, top)]) for a in ANGLES if results[(a, top)]["passover"]]
         angles = [a for a, _ in done]
         ax.plot(angles, [float(r["passover"]["mu_x"]) for _, r in done], marker=marker,
@@ -79,16 +83,16 @@ def main():
     ax_cost.grid(True, alpha=0.3)
     ax_cost.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "wear_runover_angle_study.png"), dpi=120)
+    fig.savefig(os.path.join(out, name + ".png"), dpi=120)
 
-    with open(os.path.join(out, "wear_runover_angle_study.md"), "w") as f:
+    with open(os.path.join(out, name + ".md"), "w") as f:
         f.write("# Sinusoid runover in 3d: effective friction against the sliding angle\n\n")
         f.write("Written by `contrib/benchmarks/wear_runover_angle_study.py`: the first passover of "
                 f"`parameter_files/wear_runover/sinusoid_45deg_3d.prm` at l_e = {1000 * h:.0f} um "
                 "(Release, the assembly threaded on all cores); mu averaged over the drag from 1 to 2 lambda.\n\n")
         f.write("| angle [deg] | top in z | cells | mu_x | mu_z | alpha_res [deg] | increments | Newton | "
                 "cut-backs | wall time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n")
-        for top in TOP_CONDITIONS:
+        for top in top_conditions:
             for angle in ANGLES:
                 r = results[(angle, top)]
                 p = r["passover"]
@@ -99,7 +103,7 @@ def main():
                 else:
                     f.write(f"| {angle} | {top} | {r['summary']['cells']} | failed: {r['error']} "
                             "| | | | | | |\n")
-        f.write("\n![mu against the sliding angle](wear_runover_angle_study.png)\n")
+        f.write(f"\n![mu against the sliding angle]({name}.png)\n")
 
 
 if __name__ == "__main__":
