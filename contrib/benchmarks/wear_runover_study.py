@@ -42,16 +42,19 @@ def report(folder):
         summary = json.load(f)
     history = read_csv(os.path.join(folder, "wear_history.csv"))
     cycles = [float(r["cycles"]) for r in history]
+    # A passover measures the friction of the tool it ran on, before its wear
+    # was upscaled onto it; "cycles" counts them after.
+    before = [float(r["cycles"]) - float(r["upscaling"]) for r in history]
     last_tool = sorted(p for p in os.listdir(folder) if p.startswith("tool-") and p.endswith(".csv"))[-1]
     tool = read_csv(os.path.join(folder, last_tool))
 
     out = os.path.join(ROOT, "doc", "benchmarks")
     os.makedirs(out, exist_ok=True)
     fig, (a, b, c) = plt.subplots(1, 3, figsize=(14, 4))
-    a.plot(cycles, [float(r["mu_x"]) for r in history], "o-", markersize=3, label="mu_x")
-    a.plot(cycles, [float(r["m"]) for r in history], "^:", markersize=3, label="m")
+    a.plot(before, [float(r["mu_x"]) for r in history], "o-", markersize=3, label="mu_x")
+    a.plot(before, [float(r["m"]) for r in history], "^:", markersize=3, label="m")
     a.axhline(0.15, color="gray", lw=0.8, label="local mu = 0.15")
-    a.set_xlabel("cycles")
+    a.set_xlabel("cycles before the passover")
     a.set_ylabel("effective friction of the passover")
     a.legend(fontsize=8)
     b.plot(cycles, [1e3 * float(r["max_wear_depth"]) for r in history], "o-", markersize=3)

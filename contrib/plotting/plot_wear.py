@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""Plot a wear_runover output folder: wear_history.png (mu_x, mu_res, m and the
-largest wear depth against cycles) and wear_depth.png (the tool's wear depth
+"""Plot a wear_runover output folder: wear_history.png (mu_x, mu_res, m of each
+passover against the cycles before it, and the largest wear depth against the
+cycles after it) and wear_depth.png (the tool's wear depth
 after the last passover, against x in 2d, as a map over x and z in 3d).
 
 Usage: /usr/bin/python3 contrib/plotting/plot_wear.py OUTPUT_DIR
@@ -24,11 +25,14 @@ def read_csv(path):
 
 def main(folder):
     history = read_csv(os.path.join(folder, "wear_history.csv"))
+    # A passover measures the friction of the tool it ran on, before its
+    # wear was upscaled onto it; "cycles" counts them after.
+    before = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
-    a.plot(history["cycles"], history["mu_x"], "o-", label="mu_x")
-    a.plot(history["cycles"], history["mu_res"], "s--", label="mu_res")
-    a.plot(history["cycles"], history["m"], "^:", label="m")
-    a.set_xlabel("cycles")
+    a.plot(before, history["mu_x"], "o-", label="mu_x")
+    a.plot(before, history["mu_res"], "s--", label="mu_res")
+    a.plot(before, history["m"], "^:", label="m")
+    a.set_xlabel("cycles before the passover")
     a.set_ylabel("effective friction")
     a.legend()
     b.plot(history["cycles"], [1e3 * d for d in history["max_wear_depth"]], "o-")
