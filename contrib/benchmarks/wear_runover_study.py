@@ -3,8 +3,8 @@
 (2d, rigid tool, t_ext = 250 MPa, l_e = 10 um) run to its 300k cycles, passover after passover
 (Release, the assembly threaded on all cores). Writes doc/benchmarks/wear_runover_study.md (wall time,
 passovers, Newton iterations, cut-backs and rezones, mu_x and the largest wear depth against cycles)
-and doc/benchmarks/wear_runover_study.png (mu_x, m and the largest wear depth against cycles; the
-tool's wear depth along x at the end).
+and doc/benchmarks/wear_runover_study.png (mu_x and m against the cycles before each passover, the
+largest wear depth against the cycles after it; the tool's wear depth along x at the end).
 
 Usage: wear_runover_study.py [--binary build/bin/wear_runover] [--output DIR]
 With --output DIR holding a completed run (summary.json says so), only the report is written."""
@@ -73,8 +73,8 @@ def report(folder):
     with open(os.path.join(out, "wear_runover_study.md"), "w") as f:
         f.write("# The whole 0 deg sinusoid wear study\n\n")
         f.write("Written by `contrib/benchmarks/wear_runover_study.py`: `parameter_files/wear_runover/"
-                "sinusoid_0deg_2d.prm` as shipped (Release, the assembly threaded on the 2 cores of the machine, "
-                "no sheet VTU).\n\n")
+                f"sinusoid_0deg_2d.prm` as shipped (Release, the assembly threaded on the {os.cpu_count()} cores "
+                "of the machine, no sheet VTU).\n\n")
         f.write(f"- completed: {'yes' if summary['completed'] else 'no'} ({summary['stop_reason']}), "
                 f"{summary['cycles']:.0f} cycles in {summary['passovers']} passovers\n")
         f.write(f"- wall time {summary['wall_time']:.0f} s (assembly {summary['wall_time_assembly']:.0f} s, "

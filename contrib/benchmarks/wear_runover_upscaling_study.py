@@ -8,9 +8,12 @@ passover-to-passover course of mu_x and what a smaller step costs (Release, the
 assembly threaded on all cores). Writes
 doc/benchmarks/wear_runover_upscaling_study.{md,png}.
 
-The zigzag is measured as the mean of |mu_k - (mu_(k-1) + mu_(k+1)) / 2| over
-the inner passovers: half the second difference, which a smooth course keeps
-small whatever its slope.
+Each passover's mu_x belongs to the cycles before it (the tool it ran on).
+The zigzag is the mean over the inner passovers of |mu_k - the straight line
+through its two neighbours at its cycles|, which a smooth course keeps small
+whatever its slope; the trend is mu_x of a straight line fitted against the
+cycles, at half the target. The last passover is left out of both where the
+target clipped its upscaling.
 
 Usage: wear_runover_upscaling_study.py [--binary build/bin/wear_runover] [--cycles 30000]"""
 import argparse
@@ -42,9 +45,31 @@ def run(binary, folder, depth_ratio, cycles):
     return summary, history
 
 
-def zigzag(mu):
-    inner = [abs(mu[k] - 0.5 * (mu[k - 1] + mu[k + 1])) for k in range(1, len(mu) - 1)]
-    return sum(inner) / len(inner) if inner else 0.0
+def course(history):
+    """(cycles before, mu_x) of the passovers, without a last one whose
+    upscaling the target clipped."""
+    points = [(float(r["cycles"]) - float(r["upscaling"]), float(r["mu_x"])) for r in history]
+    if len(history) > 2 and float(history[-1]["upscaling"]) < 0.5 * float(history[-2]["upscaling"]):
+        points.pop()
+    return points
+
+
+def zigzag(points):
+    inner = []
+    for (c0, m0), (c, m), (c1, m1) in zip(points, points[1:], points[2:]):
+        inner.append(abs(m - (m0 + (m1 - m0) * (c - c0) / (c1 - c0))))
+    return sum(inner) / len(inner) if inner else float("nan")
+
+
+def trend(points, at):
+    """mu_x of the least-squares line through @p points at @p at cycles."""
+    n = len(points)
+    if n < 2:
+        return float("nan")
+    mc = sum(c for c, _ in points) / n
+    mm = sum(m for _, m in points) / n
+    slope = sum((c - mc) * (m - mm) for c, m in points) / sum((c - mc) ** 2 for c, _ in points)
+    return mm + slope * (at - mc)
 
 
 def main():
@@ -88,16 +113,20 @@ def main():
         f.write("Written by `contrib/benchmarks/wear_runover_upscaling_study.py`: `parameter_files/wear_runover/"
                 f"sinusoid_0deg_2d.prm` as shipped, run to {options.cycles:.0f} cycles with `wear/maximum depth "
                 "ratio` delta_max = 0.02 (the thesis' value and the default), 0.01 and 0.005 (Release, the assembly "
-                "threaded on the 2 cores of the machine, no sheet VTU). zigzag: the mean of |mu_k - (mu_(k-1) + "
-                "mu_(k+1)) / 2| over the inner passovers.\n\n")
-        f.write("| delta_max | passovers | wall time [s] | Newton | mu_x, first -> last | mean mu_x of the last two "
-                "passovers | zigzag of mu_x | largest wear depth [um] |\n|---|---|---|---|---|---|---|---|\n")
+                f"threaded on the {os.cpu_count()} cores of the machine, no sheet VTU). Each passover's mu_x at the "
+                "cycles before it; zigzag: the mean over the inner passovers of |mu_k - the line through its "
+                "neighbours|; trend: a straight line fitted to mu_x against the cycles (a last passover that the "
+                "target clipped left out of both).\n\n")
+        half = 0.5 * options.cycles
+        f.write(f"| delta_max | passovers | wall time [s] | Newton | mu_x, first -> last | trend of mu_x at {half:.0f} "
+                "cycles | zigzag of mu_x | largest wear depth [um] |\n|---|---|---|---|---|---|---|---|\n")
         for ratio in DEPTH_RATIOS:
             summary, history = results[ratio]
             mu = [float(r["mu_x"]) for r in history]
+            points = course(history)
             newton = sum(int(r["newton"]) for r in history)
             f.write(f"| {ratio} | {summary['passovers']} | {summary['wall_time']:.0f} | {newton} | "
-                    f"{mu[0]:.4f} -> {mu[-1]:.4f} | {0.5 * (mu[-1] + mu[-2]):.4f} | {zigzag(mu):.4f} | "
+                    f"{mu[0]:.4f} -> {mu[-1]:.4f} | {trend(points, half):.4f} | {zigzag(points):.4f} | "
                     f"{1e3 * summary['max_wear_depth']:.3f} |\n")
         f.write("\n![mu_x and the largest wear depth against cycles](wear_runover_upscaling_study.png)\n")
 
