@@ -107,7 +107,91 @@ namespace surfin
         add_slope(cell + 1, 3);
         return entries;
       }
+
+      /// The nodes of a grid: n_x along x (periodic or not), n_z along z
+      /// (periodic; 1 in 2d), spacings h_x and h_z; node (i, k) is i n_z + k.
+      struct Grid
+      {
+        unsigned int n_x, n_z;
+        bool         periodic_x;
+        double       h_x, h_z;
+      };
+
+      /**
+       * The C1 interpolation of the nodal values @p value(node) on @p grid
+       * at @p xi (order 0), its gradient component a (order 1) or its
+       * hessian component (a, b) (order 2): tensor-product Catmull-Rom.
+       */
+      template <int dim, typename Values>
+      double
+      grid_interpolation(const Grid                   &grid,
+                         const Values                 &value,
+                         const dealii::Point<dim - 1> &xi,
+                         const unsigned int            order,
+                         const unsigned int            a,
+                         const unsigned int            b)
+      {
+        const auto sx =
+          hermite_stencil(xi[0] / grid.h_x, grid.n_x, grid.periodic_x);
+        const auto sz =
+          dim == 3 ? hermite_stencil(xi[dim - 2] / grid.h_z, grid.n_z, true)
+                   : hermite_stencil(0.0, 1, true);
+        // Derivative orders in x and z.
+        unsigned int ox = 0, oz = 0;
+        if (order >= 1)
+          (a == 0 ? ox : oz) += 1;
+        if (order >= 2)
+          (b == 0 ? ox : oz) += 1;
+        auto weight = [](const StencilEntry &e, const unsigned int o) {
+          return o == 0 ? e.w0 : (o == 1 ? e.w1 : e.w2);
+        };
+        double result = 0.0;
+        for (const auto &ex : sx)
+          for (const auto &ez : sz)
+            result += weight(ex, ox) * weight(ez, oz) *
+                      value(ex.node * grid.n_z + ez.node);
+        return result / std::pow(grid.h_x, ox) / std::pow(grid.h_z, oz);
+      }
     } // namespace
+
+
+    double
+    honeycomb_height(const ToolSurfaceParameters &parameters,
+                     const double                 x,
+                     const double                 z)
+    {
+      const double R = 0.5 * parameters.cutter_diameter;
+      const double t = parameters.dimple_depth;
+      const double a = parameters.dimple_radius();
+      const double p = parameters.pitch;
+      // Lattice vectors: a row of neighbours along x (0 deg) or along z
+      // (30 deg).
+      const bool                  along_x = parameters.sliding_angle == 0.0;
+      const std::array<double, 2> e1      = along_x
+                                              ? std::array<double, 2>{{p, 0.0}}
+                                              : std::array<double, 2>{{0.0, p}};
+      const std::array<double, 2> e2 =
+        along_x ? std::array<double, 2>{{0.5 * p, 0.5 * std::sqrt(3.0) * p}}
+                : std::array<double, 2>{{0.5 * std::sqrt(3.0) * p, 0.5 * p}};
+      // The lattice coordinates of (x, z), rounded: the centres that can
+      // reach the point (a < sqrt(3) p) lie within two steps of it.
+      const double det = e1[0] * e2[1] - e1[1] * e2[0];
+      const int    i0 =
+        static_cast<int>(std::round((x * e2[1] - z * e2[0]) / det));
+      const int j0 =
+        static_cast<int>(std::round((e1[0] * z - e1[1] * x) / det));
+      double height = 0.0;
+      for (int i = i0 - 2; i <= i0 + 2; ++i)
+        for (int j = j0 - 2; j <= j0 + 2; ++j)
+          {
+            const double dx = x - (i * e1[0] + j * e2[0]);
+            const double dz = z - (i * e1[1] + j * e2[1]);
+            const double r2 = dx * dx + dz * dz;
+            if (r2 < a * a)
+              height = std::min(height, (R - t) - std::sqrt(R * R - r2));
+          }
+      return height;
+    }
 
 
     void
@@ -115,10 +199,11 @@ namespace surfin
     {
       prm.declare_entry("shape",
                         "sinusoid",
-                        dealii::Patterns::Selection("sinusoid|flat"),
+                        dealii::Patterns::Selection("sinusoid|honeycomb|flat"),
                         "The tool's microstructure: sinusoidal grooves "
-                        "(3.4.1) or a flat tool (the reference without "
-                        "structure).");
+                        "(3.4.1), the scarab honeycomb of spherical-cap "
+                        "dimples (3.4.2, 3d only; subsection honeycomb) or a "
+                        "flat tool (the reference without structure).");
       prm.declare_entry("wavelength",
                         "0.2",
                         dealii::Patterns::Double(),
@@ -142,6 +227,41 @@ namespace surfin
                         dealii::Patterns::Double(),
                         "Width lambda_lat of a 3d cut-out (mm) where the "
                         "surface does not vary in z (0 deg, flat tool).");
+      prm.enter_subsection("honeycomb");
+      prm.declare_entry("cutter diameter",
+                        "0.3",
+                        dealii::Patterns::Double(),
+                        "Diameter d of the ball-end milling cutter (mm); the "
+                        "thesis' scarab structure: 0.3.");
+      prm.declare_entry("dimple depth",
+                        "0.02",
+                        dealii::Patterns::Double(),
+                        "Depth t of each spherical-cap dimple below the "
+                        "unmilled surface (mm), 0 < t <= d/2; its radius at "
+                        "the surface is a = sqrt(d t - t^2). The thesis' wear "
+                        "experiment used a 20 um deep variant; the simulated "
+                        "depth is not in its text.");
+      prm.declare_entry(
+        "pitch",
+        "0.14",
+        dealii::Patterns::Double(),
+        "Distance p of neighbouring dimple centres on the hexagonal lattice "
+        "(mm); a = sqrt(d t - t^2) is the dimples' radius at the surface "
+        "(74.8 um with the default cutter and depth). Neighbours meet in a "
+        "straight ridge where p < 2 a. For p <= sqrt(3) a the dimples are "
+        "full hexagons whose corners are sharp peaks below the unmilled "
+        "plane (the sheet first touches single points; the loading at 250 "
+        "MPa then failed at l_e = 25 um); for sqrt(3) a < p < 2 a (the "
+        "default 0.14) they are hexagons whose corners are cut off by small "
+        "flat triangles of the unmilled surface, which carry the sheet; for "
+        "p >= 2 a they are round with flat land between them. The thesis "
+        "does not give its pitch. p must exceed a: closer, each dimple's cut "
+        "reaches past its neighbours' centres and the ridges sink to within "
+        "a quarter of the depth of the bottoms. The sliding angle picks the "
+        "direction: 0 slides across the hexagons' edges (cut-out lambda = p, "
+        "lambda_lat = sqrt(3) p), 30 along them (lambda = sqrt(3) p, "
+        "lambda_lat = p); the structure repeats every 60 deg.");
+      prm.leave_subsection();
     }
 
 
@@ -167,12 +287,56 @@ namespace surfin
                         "must be 0 in 2d: only the 0 deg cut-out is "
                         "z-invariant (is " +
                           prm.get("sliding angle") + "); set dimension = 3");
+      in_subsection(prm, "honeycomb", [&]() {
+        cutter_diameter = get_positive_double(prm, "cutter diameter");
+        dimple_depth    = get_positive_double(prm, "dimple depth");
+        pitch           = get_positive_double(prm, "pitch");
+        if (shape == "honeycomb")
+          {
+            require_parameter(dimple_depth <= 0.5 * cutter_diameter,
+                              "dimple depth",
+                              "must not exceed the cutter's radius (is " +
+                                prm.get("dimple depth") +
+                                " mm, the cutter diameter " +
+                                prm.get("cutter diameter") + " mm)");
+            require_parameter(
+              pitch > dimple_radius(),
+              "pitch",
+              "is smaller than the dimples allow: it must "
+              "exceed the dimple radius a = sqrt(d t - t^2) = " +
+                std::to_string(dimple_radius()) +
+                " mm of this cutter and depth (is " + prm.get("pitch") +
+                " mm)");
+          }
+      });
+      if (shape == "honeycomb")
+        {
+          require_parameter(dim == 3,
+                            "shape",
+                            "honeycomb needs dimension = 3 (the dimples vary "
+                            "in z)");
+          require_parameter(sliding_angle == 0.0 || sliding_angle == 30.0,
+                            "sliding angle",
+                            "must be 0 or 30 degrees for the honeycomb: its "
+                            "two characteristic directions, the ones with a "
+                            "rectangular periodic cut-out (is " +
+                              prm.get("sliding angle") + ")");
+        }
+    }
+
+
+    double
+    ToolSurfaceParameters::dimple_radius() const
+    {
+      return std::sqrt(dimple_depth * (cutter_diameter - dimple_depth));
     }
 
 
     double
     ToolSurfaceParameters::period_x() const
     {
+      if (shape == "honeycomb")
+        return sliding_angle == 0.0 ? pitch : std::sqrt(3.0) * pitch;
       if (shape == "flat" || sliding_angle >= 90.0)
         return wavelength;
       return wavelength / std::cos(sliding_angle * pi / 180.0);
@@ -182,6 +346,8 @@ namespace surfin
     double
     ToolSurfaceParameters::period_z() const
     {
+      if (shape == "honeycomb")
+        return sliding_angle == 0.0 ? std::sqrt(3.0) * pitch : pitch;
       if (shape == "flat" || sliding_angle <= 0.0)
         return invariant_width;
       return wavelength / std::sin(sliding_angle * pi / 180.0);
@@ -209,6 +375,26 @@ namespace surfin
           h_z = 1.0;
         }
       wear_depth_values.assign((n_x + 1) * n_z, 0.0);
+      if (parameters.shape == "honeycomb")
+        {
+          n0_x = std::max(4u,
+                          static_cast<unsigned int>(
+                            std::ceil(parameters.period_x() / grid_spacing)));
+          n0_z = std::max(4u,
+                          static_cast<unsigned int>(
+                            std::ceil(parameters.period_z() / grid_spacing)));
+          h0_x = parameters.period_x() / n0_x;
+          h0_z = parameters.period_z() / n0_z;
+          initial_values.resize(n0_x * n0_z);
+          for (unsigned int i = 0; i < n0_x; ++i)
+            for (unsigned int k = 0; k < n0_z; ++k)
+              initial_values[i * n0_z + k] =
+                honeycomb_height(parameters, i * h0_x, k * h0_z);
+          top_height =
+            *std::max_element(initial_values.begin(), initial_values.end());
+        }
+      else if (parameters.shape != "flat")
+        top_height = parameters.amplitude;
     }
 
 
@@ -221,6 +407,14 @@ namespace surfin
     {
       if (prm.shape == "flat")
         return 0.0;
+      if (!initial_values.empty())
+        return grid_interpolation<dim>(
+          Grid{n0_x, n0_z, true, h0_x, h0_z},
+          [this](const unsigned int node) { return initial_values[node]; },
+          xi,
+          derivative,
+          a,
+          b);
       const double                angle = prm.sliding_angle * pi / 180.0;
       const double                k     = 2.0 * pi / prm.wavelength;
       const std::array<double, 2> wave  = {
@@ -248,29 +442,17 @@ namespace surfin
                                             const unsigned int  a,
                                             const unsigned int  b) const
     {
-      const auto sx = hermite_stencil(xi[0] / h_x, n_x + 1, false);
-      const auto sz = dim == 3 ? hermite_stencil(xi[dim - 2] / h_z, n_z, true)
-                               : hermite_stencil(0.0, 1, true);
-      // Derivative orders in x and z.
-      unsigned int ox = 0, oz = 0;
-      if (order >= 1)
-        (a == 0 ? ox : oz) += 1;
-      if (order >= 2)
-        (b == 0 ? ox : oz) += 1;
-      auto weight = [](const StencilEntry &e, const unsigned int o) {
-        return o == 0 ? e.w0 : (o == 1 ? e.w1 : e.w2);
-      };
-      double value = 0.0;
-      for (const auto &ex : sx)
-        for (const auto &ez : sz)
-          {
-            const unsigned int node = ex.node * n_z + ez.node;
-            value += weight(ex, ox) * weight(ez, oz) *
-                     (deflection_values.empty()
-                        ? wear_depth_values[node]
-                        : wear_depth_values[node] - deflection_values[node]);
-          }
-      return value / std::pow(h_x, ox) / std::pow(h_z, oz);
+      return grid_interpolation<dim>(
+        Grid{n_x + 1, n_z, false, h_x, h_z},
+        [this](const unsigned int node) {
+          return deflection_values.empty()
+                   ? wear_depth_values[node]
+                   : wear_depth_values[node] - deflection_values[node];
+        },
+        xi,
+        order,
+        a,
+        b);
     }
 
 
@@ -310,7 +492,7 @@ namespace surfin
     double
     ToolSurface<dim>::top() const
     {
-      return prm.shape == "flat" ? 0.0 : prm.amplitude;
+      return top_height;
     }
 
 

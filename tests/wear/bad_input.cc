@@ -2,7 +2,9 @@
 // message that names the file, the parameter and the problem: a sliding angle
 // outside [0, 90] (and other than 0 in 2d), a load that never closes the
 // contact, fewer than 4 elements per wavelength, a negative wear
-// coefficient, a friction factor outside [0, 1].
+// coefficient, a friction factor outside [0, 1]; for the honeycomb (issue
+// 15) a pitch smaller than the dimples allow, a dimple deeper than the
+// cutter's radius, a sliding angle other than 0 and 30 and a 2d run.
 #include <surfin/base/application.h>
 #include <surfin/wear/wear_runover.h>
 
@@ -73,5 +75,26 @@ main()
   case_with("negative rezoning strain",
             "rezoning.prm",
             base + "subsection sheet\n  set rezoning strain = -0.5\nend\n");
+  const std::string honeycomb =
+    base + "set dimension = 3\nsubsection tool\n  set shape = honeycomb\n";
+  case_with("a honeycomb pitch smaller than the dimples allow",
+            "pitch.prm",
+            honeycomb +
+              "  subsection honeycomb\n    set pitch = 0.07\n  end\nend\n");
+  case_with(
+    "a dimple deeper than the cutter's radius",
+    "depth.prm",
+    honeycomb +
+      "  subsection honeycomb\n    set dimple depth = 0.2\n  end\nend\n");
+  case_with("a honeycomb at a sliding angle other than 0 and 30",
+            "honeycomb_angle.prm",
+            honeycomb + "  set sliding angle = 45\nend\n");
+  case_with("a honeycomb in 2d",
+            "honeycomb_2d.prm",
+            base + "subsection tool\n  set shape = honeycomb\nend\n");
   case_with("a valid scene", "valid.prm", base);
+  case_with("a valid honeycomb scene",
+            "valid_honeycomb.prm",
+            honeycomb +
+              "end\nsubsection sheet\n  set element size = 0.025\nend\n");
 }

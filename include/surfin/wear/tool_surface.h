@@ -19,7 +19,7 @@ namespace surfin
      */
     struct ToolSurfaceParameters
     {
-      /// "sinusoid" or "flat".
+      /// "sinusoid", "honeycomb" or "flat".
       std::string shape = "sinusoid";
       /// lambda_0 of the grooves (mm).
       double wavelength = 0.2;
@@ -31,6 +31,13 @@ namespace surfin
       /// Width of the 3d cut-out where the surface is z-invariant (0 deg and
       /// the flat tool), in mm.
       double invariant_width = 0.02;
+      /// The honeycomb (thesis 3.4.2, figure 3.14): spherical-cap dimples
+      /// milled with a ball-end cutter of this diameter (mm) to this depth
+      /// (mm), their centres on a hexagonal lattice with this pitch (the
+      /// distance of neighbouring centres, mm).
+      double cutter_diameter = 0.3;
+      double dimple_depth    = 0.02;
+      double pitch           = 0.14;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -45,12 +52,30 @@ namespace surfin
       /// Lateral periodic length lambda_lat (z).
       double
       period_z() const;
+      /// Radius a = sqrt(2 R t - t^2) of a honeycomb dimple at the surface
+      /// (R the cutter radius, t the depth).
+      double
+      dimple_radius() const;
     };
+
+    /**
+     * The honeycomb's height at (x, z): the union of the cutter's balls cut
+     * into the plane y = 0, h = min(0, min_c [(R - t) - sqrt(R^2 - r_c^2)])
+     * over the dimple centres c at distance r_c < a. The lattice has a row
+     * of neighbouring centres along x at 0 deg (sliding across the hexagons'
+     * edges: lambda = p, lambda_lat = sqrt(3) p) and along z at 30 deg
+     * (sliding along them: lambda = sqrt(3) p, lambda_lat = p); a centre
+     * lies at the origin.
+     */
+    double
+    honeycomb_height(const ToolSurfaceParameters &parameters,
+                     const double                 x,
+                     const double                 z);
 
     /**
      * A rigid tool surface y = h(xi), xi = x in 2d and xi = (x, z) in 3d,
      * over the tool of length 3 lambda (x in [0, 3 lambda]) and exactly
-     * periodic in z: the initial structure h_0 (analytical) lowered by the
+     * periodic in z: the initial structure h_0 lowered by the
      * accumulated wear depth w(xi), which lives on a grid of nodes (spacing
      * about @p grid_spacing, periodic in z) and is interpolated C1-smoothly
      * by cubic Hermite polynomials with central-difference slopes
@@ -62,6 +87,13 @@ namespace surfin
      * projected area, so the volume removed from the tool is exactly the
      * sum of what the contact points deposited. The depth is measured
      * vertically: lowering h by w removes that volume.
+     *
+     * h_0 is analytical for the sinusoid and the flat tool. The honeycomb's
+     * h_0 has ridges (kinks) where neighbouring dimples meet, which the
+     * contact's closest-point projection cannot take: it is sampled on a
+     * grid over one period (the wear grid's spacing, periodic in x and z)
+     * and interpolated C1 like the wear, which rounds the ridges over one
+     * grid spacing.
      */
     template <int dim>
     class ToolSurface
@@ -158,6 +190,12 @@ namespace surfin
       double                h_x, h_z;
       std::vector<double>   wear_depth_values;
       std::vector<double>   deflection_values;
+      /// The sampled h_0 (honeycomb): nodes over one period, periodic in x
+      /// and z; empty for the analytical shapes.
+      std::vector<double> initial_values;
+      unsigned int        n0_x = 1, n0_z = 1;
+      double              h0_x = 1.0, h0_z = 1.0;
+      double              top_height = 0.0;
 
       double
       initial_height(const SurfacePoint &xi,
