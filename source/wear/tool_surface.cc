@@ -199,11 +199,14 @@ namespace surfin
     {
       prm.declare_entry("shape",
                         "sinusoid",
-                        dealii::Patterns::Selection("sinusoid|honeycomb|flat"),
+                        dealii::Patterns::Selection(
+                          "sinusoid|honeycomb|measured|flat"),
                         "The tool's microstructure: sinusoidal grooves "
                         "(3.4.1), the scarab honeycomb of spherical-cap "
-                        "dimples (3.4.2, 3d only; subsection honeycomb) or a "
-                        "flat tool (the reference without structure).");
+                        "dimples (3.4.2, 3d only; subsection honeycomb), a "
+                        "measured surface (3d only; subsection measured "
+                        "surface) or a flat tool (the reference without "
+                        "structure).");
       prm.declare_entry("wavelength",
                         "0.2",
                         dealii::Patterns::Double(),
@@ -262,6 +265,51 @@ namespace surfin
         "lambda_lat = sqrt(3) p), 30 along them (lambda = sqrt(3) p, "
         "lambda_lat = p); the structure repeats every 60 deg.");
       prm.leave_subsection();
+      prm.enter_subsection("measured surface");
+      prm.declare_entry("file",
+                        "",
+                        dealii::Patterns::Anything(),
+                        "The topography file (relative to the working "
+                        "directory), as a confocal microscope exports it: "
+                        "see format.");
+      prm.declare_entry(
+        "format",
+        "height grid",
+        dealii::Patterns::Selection("height grid|point list"),
+        "height grid: one line per row of constant z, its values the heights "
+        "at x = 0, dx, 2 dx, ... (spacing x, spacing z); point list: one "
+        "point 'x y height' per line (y lateral), the spacings from the "
+        "points, which must fill a uniform grid. Values separated by commas, "
+        "semicolons, tabs or spaces; lines starting with # are skipped.");
+      prm.declare_entry("length unit",
+                        "um",
+                        dealii::Patterns::Selection("um|mm"),
+                        "Unit of the file's heights and coordinates and of "
+                        "spacing x/z and period x/z.");
+      prm.declare_entry("spacing x",
+                        "1",
+                        dealii::Patterns::Double(),
+                        "Height grid: the spacing of its columns (in x).");
+      prm.declare_entry("spacing z",
+                        "1",
+                        dealii::Patterns::Double(),
+                        "Height grid: the spacing of its rows (in z).");
+      prm.declare_entry(
+        "period x",
+        "0",
+        dealii::Patterns::Double(),
+        "The measured structure's period along x (sliding), lambda of the "
+        "cut-out. Periodic rule: crop. The file must cover a whole number of "
+        "periods (its last node may repeat the first of the next period), "
+        "the period a whole number of spacings; the cut-out uses the first "
+        "period. The structure must be periodic and measured level (no tilt "
+        "is removed).");
+      prm.declare_entry("period z",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "The structure's lateral period, lambda_lat; as "
+                        "period x.");
+      prm.leave_subsection();
     }
 
 
@@ -309,6 +357,63 @@ namespace surfin
                 " mm)");
           }
       });
+      if (shape == "measured")
+        {
+          require_parameter(dim == 3, "shape", "measured needs dimension = 3");
+          in_subsection(prm, "measured surface", [&]() {
+            const double unit = prm.get("length unit") == "mm" ? 1.0 : 1e-3;
+            const std::string file = prm.get("file");
+            require_parameter(!file.empty(),
+                              "file",
+                              "is empty: name the topography file");
+            Topography data;
+            try
+              {
+                data =
+                  prm.get("format") == "point list"
+                    ? read_point_list(file, unit)
+                    : read_height_grid(file,
+                                       get_positive_double(prm, "spacing x"),
+                                       get_positive_double(prm, "spacing z"),
+                                       unit);
+              }
+            catch (const std::runtime_error &error)
+              {
+                throw InputError("file", error.what());
+              }
+            std::array<unsigned int, 2>       nodes;
+            const std::array<const char *, 2> names = {
+              {"period x", "period z"}};
+            for (unsigned int d = 0; d < 2; ++d)
+              {
+                const double period = unit * get_positive_double(prm, names[d]);
+                const double spacing         = d == 0 ? data.dx : data.dz;
+                const unsigned int available = d == 0 ? data.n_x : data.n_z;
+                nodes[d] =
+                  static_cast<unsigned int>(std::lround(period / spacing));
+                require_parameter(
+                  nodes[d] >= 4 &&
+                    std::abs(nodes[d] * spacing - period) <= 1e-6 * period,
+                  names[d],
+                  "must be a whole number of at least 4 grid spacings (" +
+                    std::to_string(spacing / unit) + "), is " +
+                    prm.get(names[d]));
+                require_parameter(
+                  available % nodes[d] == 0 || available % nodes[d] == 1,
+                  names[d],
+                  "cropping needs whole periods: " + file + " is " +
+                    std::to_string(available) +
+                    " nodes wide, not a whole number of periods of " +
+                    std::to_string(nodes[d]) +
+                    " nodes (or one more, the repeated end)");
+                require_parameter(available >= nodes[d],
+                                  names[d],
+                                  "is longer than " + file + " covers");
+              }
+            measured = std::make_shared<const Topography>(
+              crop(data, nodes[0], nodes[1]));
+          });
+        }
       if (shape == "honeycomb")
         {
           require_parameter(dim == 3,
@@ -335,6 +440,8 @@ namespace surfin
     double
     ToolSurfaceParameters::period_x() const
     {
+      if (shape == "measured")
+        return measured->n_x * measured->dx;
       if (shape == "honeycomb")
         return sliding_angle == 0.0 ? pitch : std::sqrt(3.0) * pitch;
       if (shape == "flat" || sliding_angle >= 90.0)
@@ -346,6 +453,8 @@ namespace surfin
     double
     ToolSurfaceParameters::period_z() const
     {
+      if (shape == "measured")
+        return measured->n_z * measured->dz;
       if (shape == "honeycomb")
         return sliding_angle == 0.0 ? std::sqrt(3.0) * pitch : pitch;
       if (shape == "flat" || sliding_angle <= 0.0)
@@ -375,21 +484,39 @@ namespace surfin
           h_z = 1.0;
         }
       wear_depth_values.assign((n_x + 1) * n_z, 0.0);
-      if (parameters.shape == "honeycomb")
+      if (parameters.shape == "honeycomb" || parameters.shape == "measured")
         {
-          n0_x = std::max(4u,
-                          static_cast<unsigned int>(
-                            std::ceil(parameters.period_x() / grid_spacing)));
-          n0_z = std::max(4u,
-                          static_cast<unsigned int>(
-                            std::ceil(parameters.period_z() / grid_spacing)));
-          h0_x = parameters.period_x() / n0_x;
-          h0_z = parameters.period_z() / n0_z;
+          Topography sampled;
+          if (parameters.shape == "measured")
+            sampled = *parameters.measured;
+          else
+            {
+              // Nodes at most grid_spacing apart (a period that is a whole
+              // number of spacings up to round-off takes that number).
+              sampled.n_x =
+                std::max(4u,
+                         static_cast<unsigned int>(std::ceil(
+                           parameters.period_x() / grid_spacing - 1e-9)));
+              sampled.n_z =
+                std::max(4u,
+                         static_cast<unsigned int>(std::ceil(
+                           parameters.period_z() / grid_spacing - 1e-9)));
+              sampled.dx = parameters.period_x() / sampled.n_x;
+              sampled.dz = parameters.period_z() / sampled.n_z;
+              for (unsigned int k = 0; k < sampled.n_z; ++k)
+                for (unsigned int i = 0; i < sampled.n_x; ++i)
+                  sampled.heights.push_back(honeycomb_height(parameters,
+                                                             i * sampled.dx,
+                                                             k * sampled.dz));
+            }
+          n0_x = sampled.n_x;
+          n0_z = sampled.n_z;
+          h0_x = sampled.dx;
+          h0_z = sampled.dz;
           initial_values.resize(n0_x * n0_z);
           for (unsigned int i = 0; i < n0_x; ++i)
             for (unsigned int k = 0; k < n0_z; ++k)
-              initial_values[i * n0_z + k] =
-                honeycomb_height(parameters, i * h0_x, k * h0_z);
+              initial_values[i * n0_z + k] = sampled.height(i, k);
           top_height =
             *std::max_element(initial_values.begin(), initial_values.end());
         }

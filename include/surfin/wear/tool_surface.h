@@ -4,7 +4,10 @@
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 
+#include <surfin/wear/topography.h>
+
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,7 +22,7 @@ namespace surfin
      */
     struct ToolSurfaceParameters
     {
-      /// "sinusoid", "honeycomb" or "flat".
+      /// "sinusoid", "honeycomb", "measured" or "flat".
       std::string shape = "sinusoid";
       /// lambda_0 of the grooves (mm).
       double wavelength = 0.2;
@@ -38,6 +41,9 @@ namespace surfin
       double cutter_diameter = 0.3;
       double dimple_depth    = 0.02;
       double pitch           = 0.14;
+      /// The measured surface (subsection "measured surface"), read and
+      /// cropped to one period when the parameters are parsed.
+      std::shared_ptr<const Topography> measured;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);
@@ -93,7 +99,7 @@ namespace surfin
      * contact's closest-point projection cannot take: it is sampled on a
      * grid over one period (the wear grid's spacing, periodic in x and z)
      * and interpolated C1 like the wear, which rounds the ridges over one
-     * grid spacing.
+     * grid spacing. A measured surface is such a grid from its file.
      */
     template <int dim>
     class ToolSurface
@@ -190,8 +196,8 @@ namespace surfin
       double                h_x, h_z;
       std::vector<double>   wear_depth_values;
       std::vector<double>   deflection_values;
-      /// The sampled h_0 (honeycomb): nodes over one period, periodic in x
-      /// and z; empty for the analytical shapes.
+      /// The sampled h_0 (honeycomb, measured): nodes over one period,
+      /// periodic in x and z; empty for the analytical shapes.
       std::vector<double> initial_values;
       unsigned int        n0_x = 1, n0_z = 1;
       double              h0_x = 1.0, h0_z = 1.0;
