@@ -398,6 +398,9 @@ namespace surfin
                   "must be a whole number of at least 4 grid spacings (" +
                     std::to_string(spacing / unit) + "), is " +
                     prm.get(names[d]));
+                require_parameter(available >= nodes[d],
+                                  names[d],
+                                  "is longer than " + file + " covers");
                 require_parameter(
                   available % nodes[d] == 0 || available % nodes[d] == 1,
                   names[d],
@@ -406,9 +409,6 @@ namespace surfin
                     " nodes wide, not a whole number of periods of " +
                     std::to_string(nodes[d]) +
                     " nodes (or one more, the repeated end)");
-                require_parameter(available >= nodes[d],
-                                  names[d],
-                                  "is longer than " + file + " covers");
               }
             measured = std::make_shared<const Topography>(
               crop(data, nodes[0], nodes[1]));
