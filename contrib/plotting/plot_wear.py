@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Plot a wear_runover output folder: wear_history.png (mu_x, mu_res, m of each
-passover against the cycles before it, and the largest wear depth against the
+passover against the cycles before it, mu_x and m against the tool's total
+worn volume before it (figure 3.17), and the largest wear depth against the
 cycles after it) and wear_depth.png (the tool's wear depth
 after the last passover, against x in 2d, as a map over x and z in 3d).
 
@@ -28,13 +29,23 @@ def main(folder):
     # A passover measures the friction of the tool it ran on, before its
     # wear was upscaled onto it; "cycles" counts them after.
     before = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
-    fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
+    # The tool's total worn volume before each passover (figure 3.17 draws
+    # the friction against it): the upscaled volumes of the passovers before.
+    worn = [0.0]
+    for M, volume in zip(history["upscaling"], history["worn_volume_per_cycle"]):
+        worn.append(worn[-1] + M * volume)
+    fig, (a, c, b) = plt.subplots(1, 3, figsize=(15, 4))
     a.plot(before, history["mu_x"], "o-", label="mu_x")
     a.plot(before, history["mu_res"], "s--", label="mu_res")
     a.plot(before, history["m"], "^:", label="m")
     a.set_xlabel("cycles before the passover")
     a.set_ylabel("effective friction")
     a.legend()
+    c.plot(worn[:-1], history["mu_x"], "o-", label="mu_x")
+    c.plot(worn[:-1], history["m"], "^:", label="m")
+    c.set_xlabel("worn volume of the tool before the passover\n(mm^3; in 2d mm^2 per mm of width)")
+    c.set_ylabel("effective friction")
+    c.legend()
     b.plot(history["cycles"], [1e3 * d for d in history["max_wear_depth"]], "o-")
     b.set_xlabel("cycles")
     b.set_ylabel("largest wear depth (um)")
