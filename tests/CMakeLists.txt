@@ -2,6 +2,13 @@
 # (application test) is picked up. Outputs are compared with numdiff.
 set(TEST_LIBRARIES surfin)
 set(TEST_TIME_LIMIT 600)
+# The .mpirun=N tests: Open MPI starts processes as root only when told (CI
+# runs as root).
+execute_process(COMMAND id -u OUTPUT_VARIABLE _user_id
+                OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(_user_id STREQUAL "0")
+  list(APPEND DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root)
+endif()
 foreach(_module ${SURFIN_MODULES})
   add_subdirectory(${_module})
 endforeach()

@@ -5,16 +5,20 @@ import os
 import subprocess
 
 
-def run_first_passover(binary, scene, folder, settings):
+def run_first_passover(binary, scene, folder, settings, launcher=(), environment=None):
     """Runs @p scene into @p folder with one passover, no sheet VTU and the
-    extra "subsection/name=value" @p settings. Returns the summary, the row of
-    the passover in wear_history.csv (None if it failed) and the error
-    message up to where it names the (temporary) output folder."""
-    args = [binary, scene, "--output", folder, "--set", "wear/max passovers=1",
-            "--set", "output/sheet vtu every=0"]
+    extra "subsection/name=value" @p settings, started by @p launcher (e.g.
+    mpirun and its options) with the extra @p environment variables. Returns
+    the summary, the row of the passover in wear_history.csv (None if it
+    failed) and the error message up to where it names the (temporary) output
+    folder."""
+    args = list(launcher) + [binary, scene, "--output", folder, "--set", "wear/max passovers=1",
+                             "--set", "output/sheet vtu every=0"]
     for setting in settings:
         args += ["--set", setting]
-    completed = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
+    env = dict(os.environ, **(environment or {}))
+    completed = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False,
+                               env=env)
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     rows = []

@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
 
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
@@ -164,6 +165,16 @@ namespace surfin
     const std::function<void(dealii::ParameterHandler &)> &declare,
     const std::function<void(dealii::ParameterHandler &)> &run)
   {
+    // In an MPI run the first process speaks for all: the drivers that run
+    // on several processes take every decision, failures included, alike
+    // on each of them.
+    if (dealii::Utilities::MPI::job_supports_mpi() &&
+        dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
+      {
+        std::cout.rdbuf(nullptr);
+        std::cerr.rdbuf(nullptr);
+      }
+
     CommandLine command_line;
     try
       {

@@ -3,6 +3,7 @@
 #include <surfin/solid/tangent_solver.h>
 
 #include <stdexcept>
+#include <type_traits>
 
 namespace surfin
 {
@@ -50,21 +51,25 @@ namespace surfin
     }
 
 
+    template <typename MatrixType, typename VectorType>
     bool
-    TangentSolver::solve_with_preconditioner(
-      const dealii::SparseMatrix<double> &matrix,
-      dealii::Vector<double>             &x,
-      const dealii::Vector<double>       &rhs,
-      const double                        tolerance,
-      const unsigned int                  max_iterations)
+    TangentSolver::solve_with_preconditioner(const MatrixType  &matrix,
+                                             VectorType        &x,
+                                             const VectorType  &rhs,
+                                             const double       tolerance,
+                                             const unsigned int max_iterations)
     {
       try
         {
-          n_gmres_iterations +=
-            amg ? solve_with_gmres(
-                    matrix, x, rhs, *amg, max_iterations, tolerance)
-                : solve_with_gmres(
-                    matrix, x, rhs, *umfpack, max_iterations, tolerance);
+          if constexpr (std::is_same_v<VectorType, dealii::Vector<double>>)
+            n_gmres_iterations +=
+              amg ? solve_with_gmres(
+                      matrix, x, rhs, *amg, max_iterations, tolerance)
+                  : solve_with_gmres(
+                      matrix, x, rhs, *umfpack, max_iterations, tolerance);
+          else
+            n_gmres_iterations +=
+              solve_with_gmres(matrix, x, rhs, *amg, max_iterations, tolerance);
         }
       catch (const dealii::SolverControl::NoConvergence &)
         {
@@ -75,8 +80,44 @@ namespace surfin
       // of a nearly singular earlier tangent (a body that floats before the
       // contact closes) the preconditioned solution amplifies round-off,
       // and the true residual can be far above that estimate.
-      residual.reinit(rhs.size(), true);
+      VectorType residual(rhs);
       return matrix.residual(residual, x, rhs) <= 2.0 * tolerance;
+    }
+
+
+    template <typename MatrixType, typename VectorType>
+    void
+    TangentSolver::solve_iteratively(const MatrixType &matrix,
+                                     VectorType       &x,
+                                     const VectorType &rhs,
+                                     const double      tolerance)
+    {
+      if (factors_valid && max_gmres_iterations > 0 &&
+          solve_with_preconditioner(
+            matrix, x, rhs, tolerance, max_gmres_iterations))
+        return;
+
+      // Fresh factors (the reused UMFPACK of a serial matrix) or a fresh
+      // hierarchy; valid once made.
+      factors_valid = false;
+      if constexpr (std::is_same_v<VectorType, dealii::Vector<double>>)
+        if (umfpack)
+          {
+            umfpack->factorize(matrix);
+            ++n_setups;
+            factors_valid = true;
+            umfpack->vmult(x, rhs);
+            return;
+          }
+      amg->initialize(matrix, amg_data);
+      ++n_setups;
+      factors_valid = true;
+      if (!solve_with_preconditioner(
+            matrix, x, rhs, tolerance, fresh_budget * max_gmres_iterations))
+        throw std::runtime_error(
+          "GMRES with a fresh multigrid hierarchy did not reach the "
+          "tolerance within " +
+          std::to_string(fresh_budget * max_gmres_iterations) + " iterations");
     }
 
 
@@ -91,33 +132,28 @@ namespace surfin
           klu->factorize(matrix);
           ++n_setups;
           klu->vmult(x, rhs);
-          return;
         }
-      const bool iterative = method == Method::gmres_with_reused_umfpack ||
-                             method == Method::gmres_with_amg;
-      if (iterative && factors_valid && max_gmres_iterations > 0 &&
-          solve_with_preconditioner(
-            matrix, x, rhs, tolerance, max_gmres_iterations))
-        return;
-
-      factors_valid = false;
-      if (amg)
-        amg->initialize(matrix, amg_data);
+      else if (method == Method::umfpack)
+        {
+          umfpack->factorize(matrix);
+          ++n_setups;
+          umfpack->vmult(x, rhs);
+        }
       else
-        umfpack->factorize(matrix);
-      ++n_setups;
-      factors_valid = true;
-      if (umfpack)
-        umfpack->vmult(x, rhs);
-      else if (!solve_with_preconditioner(matrix,
-                                          x,
-                                          rhs,
-                                          tolerance,
-                                          fresh_budget * max_gmres_iterations))
-        throw std::runtime_error(
-          "GMRES with a fresh multigrid hierarchy did not reach the "
-          "tolerance within " +
-          std::to_string(fresh_budget * max_gmres_iterations) + " iterations");
+        solve_iteratively(matrix, x, rhs, tolerance);
+    }
+
+
+    void
+    TangentSolver::solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
+                         dealii::TrilinosWrappers::MPI::Vector        &x,
+                         const dealii::TrilinosWrappers::MPI::Vector  &rhs,
+                         const double tolerance)
+    {
+      if (method != Method::gmres_with_amg)
+        throw std::logic_error("TangentSolver: a distributed matrix is solved "
+                               "by GMRES with AMG only");
+      solve_iteratively(matrix, x, rhs, tolerance);
     }
   } // namespace solid
 } // namespace surfin

@@ -4,20 +4,25 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/numerics/data_out.h>
 
 #include <surfin/base/application.h>
 #include <surfin/base/binary_io.h>
 #include <surfin/base/input_error.h>
 #include <surfin/base/interrupt.h>
+#include <surfin/base/mpi_gather.h>
 #include <surfin/solid/inexact_newton.h>
 #include <surfin/wear/block_mesh.h>
 #include <surfin/wear/sheet_rezoning.h>
 #include <surfin/wear/wear_runover.h>
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <array>
@@ -63,14 +68,28 @@ namespace surfin
 
 
     template <int dim>
-    WearRunover<dim>::WearRunover(dealii::ParameterHandler &prm)
+    WearRunover<dim>::WearRunover(dealii::ParameterHandler &prm,
+                                  const MPI_Comm            communicator)
         : prm(prm)
+        , communicator(communicator)
+        // Without MPI initialised (a serial caller), one process.
+        , n_processes(dealii::Utilities::MPI::job_supports_mpi()
+                        ? dealii::Utilities::MPI::n_mpi_processes(communicator)
+                        : 1)
+        , this_process(
+            dealii::Utilities::MPI::job_supports_mpi()
+              ? dealii::Utilities::MPI::this_mpi_process(communicator)
+              : 0)
         , fe(dealii::FE_Q<dim>(1), dim)
         , computing_timer(std::cout,
                           dealii::TimerOutput::never,
                           dealii::TimerOutput::wall_times)
     {
       parameters.parse_parameters(prm, dim);
+      if (distributed() && parameters.tool_model.elastic())
+        throw InputError("tool/model",
+                         "= elastic runs on one MPI process only (the "
+                         "elastic tool is solved in one piece)");
       period_x      = parameters.tool.period_x();
       period_z      = parameters.tool.period_z();
       area          = dim == 3 ? period_x * period_z : period_x;
@@ -131,6 +150,20 @@ namespace surfin
       dealii::GridGenerator::subdivided_hyper_rectangle(
         triangulation, steps, p1, p2, true);
       initial_vertices = triangulation.get_vertices();
+
+      // Equal contiguous ranges of cells: the mesh is numbered x fastest and
+      // z (3d) or y (2d) slowest, so the ranges are slabs, and the
+      // processes share the bottom's contact points alike in 3d.
+      const unsigned int n_cells = triangulation.n_active_cells();
+      first_cell.resize(n_processes + 1);
+      for (unsigned int p = 0; p <= n_processes; ++p)
+        first_cell[p] = static_cast<unsigned int>(
+          (static_cast<std::uint64_t>(n_cells) * p) / n_processes);
+      for (const auto &cell : triangulation.active_cell_iterators())
+        cell->set_subdomain_id(std::upper_bound(first_cell.begin(),
+                                                first_cell.end(),
+                                                cell->active_cell_index()) -
+                               first_cell.begin() - 1);
     }
 
 
@@ -237,19 +270,55 @@ namespace surfin
       newton_constraints = &force_control_constraints;
 
       dealii::DynamicSparsityPattern dsp(dof_handler.n_dofs());
-      dealii::DoFTools::make_sparsity_pattern(dof_handler,
-                                              dsp,
-                                              force_control_constraints,
-                                              false);
-      sparsity_pattern.copy_from(dsp);
-      system_matrix.reinit(sparsity_pattern);
+      if (distributed())
+        {
+          // The couplings of this process' cells, sent to the owners of
+          // their rows.
+          locally_owned_dofs =
+            dealii::DoFTools::locally_owned_dofs_per_subdomain(
+              dof_handler)[this_process];
+          dealii::DoFTools::make_sparsity_pattern(
+            dof_handler, dsp, force_control_constraints, false, this_process);
+          dealii::SparsityTools::distribute_sparsity_pattern(
+            dsp,
+            locally_owned_dofs,
+            communicator,
+            dealii::complete_index_set(dof_handler.n_dofs()));
+          distributed_system = std::make_unique<DistributedSystem>();
+          distributed_system->matrix.reinit(locally_owned_dofs,
+                                            locally_owned_dofs,
+                                            dsp,
+                                            communicator);
+          distributed_system->rhs.reinit(locally_owned_dofs, communicator);
+          distributed_system->update.reinit(locally_owned_dofs, communicator);
+        }
+      else
+        {
+          dealii::DoFTools::make_sparsity_pattern(dof_handler,
+                                                  dsp,
+                                                  force_control_constraints,
+                                                  false);
+          sparsity_pattern.copy_from(dsp);
+          system_matrix.reinit(sparsity_pattern);
+        }
 
       // 'solver/linear solver = automatic': see its documentation.
       using Method  = solid::TangentSolver::Method;
       linear_solver = parameters.linear_solver.value_or(
-        dim == 2                       ? Method::klu
-        : dof_handler.n_dofs() < 10000 ? Method::gmres_with_reused_umfpack
-                                       : Method::gmres_with_amg);
+        dim == 2 && !distributed() ? Method::klu
+        : dof_handler.n_dofs() < 10000 && !distributed()
+          ? Method::gmres_with_reused_umfpack
+          : Method::gmres_with_amg);
+      if (distributed() && linear_solver != Method::gmres_with_amg)
+        throw InputError(
+          "solver/linear solver",
+          std::string("= ") +
+            (linear_solver == Method::klu       ? "KLU"
+             : linear_solver == Method::umfpack ? "UMFPACK"
+                                                : "GMRES with reused UMFPACK") +
+            " factorises the tangent in one piece, but on several MPI "
+            "processes it is distributed: choose 'GMRES with AMG' or "
+            "'automatic'");
       const unsigned int gmres_iterations =
         parameters.gmres_iterations > 0           ? parameters.gmres_iterations
         : linear_solver == Method::gmres_with_amg ? 100
@@ -303,7 +372,8 @@ namespace surfin
       n_contact_points = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
-          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 2)
+          if (cell->subdomain_id() == this_process &&
+              cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 2)
             {
               face_values.reinit(cell, f);
               ContactFace face;
@@ -370,14 +440,37 @@ namespace surfin
       std::vector<dealii::Tensor<2, dim>>      grad_u(quadrature.size());
       double                                   largest = 0.0;
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          fe_values.reinit(cell);
-          fe_values[displacement].get_function_gradients(accepted.solution,
-                                                         grad_u);
-          for (const auto &H : grad_u)
-            largest = std::max(largest, H.norm());
-        }
-      return largest;
+        if (cell->subdomain_id() == this_process)
+          {
+            fe_values.reinit(cell);
+            fe_values[displacement].get_function_gradients(accepted.solution,
+                                                           grad_u);
+            for (const auto &H : grad_u)
+              largest = std::max(largest, H.norm());
+          }
+      return dealii::Utilities::MPI::max(largest, communicator);
+    }
+
+
+    template <int dim>
+    std::vector<materials::PlasticState>
+    WearRunover<dim>::all_plastic_states() const
+    {
+      const unsigned int n_q = dealii::Utilities::pow(2, dim);
+      if (!distributed())
+        return accepted.plastic;
+      const std::vector<materials::PlasticState> own(
+        accepted.plastic.begin() + first_cell[this_process] * n_q,
+        accepted.plastic.begin() + first_cell[this_process + 1] * n_q);
+      return base::all_gather_concatenated(own, communicator);
+    }
+
+
+    template <int dim>
+    std::vector<ContactPointHistory<dim>>
+    WearRunover<dim>::all_contact_histories() const
+    {
+      return base::all_gather_concatenated(accepted.contact, communicator);
     }
 
 
@@ -393,10 +486,12 @@ namespace surfin
       // states relative to the current configuration.
       const std::vector<dealii::Tensor<2, 3>> deformation_gradients =
         accepted_deformation_gradients();
+      const std::vector<materials::PlasticState> accepted_states =
+        all_plastic_states();
       std::vector<materials::PlasticState> old_states;
       for (unsigned int i = 0; i < deformation_gradients.size(); ++i)
         old_states.push_back(
-          relative_to_current(deformation_gradients[i], accepted.plastic[i]));
+          relative_to_current(deformation_gradients[i], accepted_states[i]));
       std::vector<typename PeriodicCellLocator<dim>::CellVertices> old_cells;
       std::vector<dealii::Point<dim>> current_vertices(
         triangulation.n_vertices());
@@ -499,14 +594,15 @@ namespace surfin
       // The contact history (stick traction, multiplier) from the nearest
       // old contact point; the slip of the next increment is measured from
       // the new point.
+      const std::vector<ContactPointHistory<dim>> old_contact =
+        all_contact_histories();
       std::vector<dealii::Point<dim>> old_contact_points;
-      for (const auto &history : accepted.contact)
+      for (const auto &history : old_contact)
         old_contact_points.push_back(history.position);
       const PeriodicNearestPoint<dim> nearest_contact(old_contact_points,
                                                       period_x,
                                                       period_z);
-      const std::vector<ContactPointHistory<dim>> old_contact =
-        accepted.contact;
+      accepted.contact.resize(n_contact_points);
       unsigned int point = 0;
       for (const auto &face : contact_faces)
         for (const auto &X : face.reference_points)
@@ -559,7 +655,12 @@ namespace surfin
       const unsigned int         n_q    = dealii::Utilities::pow(2, dim);
 
       if (with_matrix)
-        system_matrix = 0;
+        {
+          if (distributed())
+            distributed_system->matrix = 0;
+          else
+            system_matrix = 0;
+        }
       rhs.reinit(dof_handler.n_dofs());
       dealii::Vector<double> full_residual(dof_handler.n_dofs());
 
@@ -581,9 +682,31 @@ namespace surfin
         std::exception_ptr                           failure;
       };
       std::exception_ptr failure;
+      // Each process its own cells (on one process, all of them).
+      const auto own_cells =
+        dealii::filter_iterators(dof_handler.active_cell_iterators(),
+                                 dealii::IteratorFilters::SubdomainEqualTo(
+                                   this_process));
+      // A matrix contribution: condensed into the process' tangent (on
+      // several processes the rows of other processes' unknowns are sent to
+      // them by compress()).
+      auto add_to_tangent =
+        [&](const dealii::FullMatrix<double>                   &K_cell,
+            const dealii::Vector<double>                       &r_cell,
+            const std::vector<dealii::types::global_dof_index> &dofs) {
+          if (distributed())
+            {
+              newton_constraints->distribute_local_to_global(
+                K_cell, dofs, distributed_system->matrix);
+              newton_constraints->distribute_local_to_global(r_cell, dofs, rhs);
+            }
+          else
+            newton_constraints->distribute_local_to_global(
+              K_cell, r_cell, dofs, system_matrix, rhs);
+        };
       dealii::WorkStream::run(
-        dof_handler.begin_active(),
-        dof_handler.end(),
+        own_cells.begin(),
+        own_cells.end(),
         [&](const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
             Scratch &scratch,
             Copy    &copy) {
@@ -628,8 +751,7 @@ namespace surfin
           for (unsigned int i = 0; i < n_dofs; ++i)
             full_residual[copy.dofs[i]] += copy.r_cell[i];
           if (with_matrix)
-            newton_constraints->distribute_local_to_global(
-              copy.K_cell, copy.r_cell, copy.dofs, system_matrix, rhs);
+            add_to_tangent(copy.K_cell, copy.r_cell, copy.dofs);
           else
             newton_constraints->distribute_local_to_global(copy.r_cell,
                                                            copy.dofs,
@@ -637,8 +759,22 @@ namespace surfin
         },
         Scratch(),
         Copy());
-      if (failure)
-        std::rethrow_exception(failure);
+      // A failure anywhere fails the assembly on every process. The
+      // distributed matrix sends what it holds for other processes first,
+      // so that nothing of this assembly stays behind for the next one.
+      auto fail_together = [&](const bool failed_here) {
+        const bool failed =
+          dealii::Utilities::MPI::logical_or(failed_here, communicator);
+        if (failed && distributed() && with_matrix)
+          distributed_system->matrix.compress(dealii::VectorOperation::add);
+        return failed;
+      };
+      if (fail_together(static_cast<bool>(failure)))
+        {
+          if (failure)
+            std::rethrow_exception(failure);
+          throw std::runtime_error("the assembly failed on another process");
+        }
 
       // The contact points are independent of each other: their responses
       // (a closest-point projection each) in parallel, then their
@@ -666,9 +802,16 @@ namespace surfin
               }
         },
         16);
-      for (const auto &e : point_failure)
-        if (e)
-          std::rethrow_exception(e);
+      const auto first_failure =
+        std::find_if(point_failure.begin(),
+                     point_failure.end(),
+                     [](const std::exception_ptr &e) { return bool(e); });
+      if (fail_together(first_failure != point_failure.end()))
+        {
+          if (first_failure != point_failure.end())
+            std::rethrow_exception(*first_failure);
+          throw std::runtime_error("a contact point failed on another process");
+        }
 
       dealii::Vector<double>     r_cell;
       dealii::FullMatrix<double> K_cell;
@@ -704,12 +847,22 @@ namespace surfin
           for (unsigned int i = 0; i < n; ++i)
             full_residual[face.dofs[i]] += r_cell[i];
           if (with_matrix)
-            newton_constraints->distribute_local_to_global(
-              K_cell, r_cell, face.dofs, system_matrix, rhs);
+            add_to_tangent(K_cell, r_cell, face.dofs);
           else
             newton_constraints->distribute_local_to_global(r_cell,
                                                            face.dofs,
                                                            rhs);
+        }
+      if (distributed())
+        {
+          if (with_matrix)
+            distributed_system->matrix.compress(dealii::VectorOperation::add);
+          for (dealii::Vector<double> *v : {&rhs, &full_residual})
+            dealii::Utilities::MPI::sum<double>(dealii::make_array_view(*v),
+                                                communicator,
+                                                dealii::make_array_view(*v));
+          contact_force =
+            dealii::Utilities::MPI::sum(contact_force, communicator);
         }
 
       // F_ext presses down on the master: r = ... - f_ext = ... + force.
@@ -910,7 +1063,7 @@ namespace surfin
                                std::max(0.0, response.gap + penetration) /
                                  -gap_change);
           }
-      return limit;
+      return dealii::Utilities::MPI::min(limit, communicator);
     }
 
 
@@ -956,13 +1109,27 @@ namespace surfin
                                             ? norm / (previous_norm * previous_norm)
                                             : 0.0;
                     blocks[0].threshold = tolerance;
-                    tangent_solver->solve(system_matrix,
-                                          update,
-                                          rhs,
-                                          solid::inexact_newton_tolerance(
-                                            parameters.gmres_tolerance,
-                                            norm,
-                                            blocks));
+                    const double linear_tolerance =
+                      solid::inexact_newton_tolerance(
+                        parameters.gmres_tolerance, norm, blocks);
+                    if (distributed())
+                      {
+                        for (const auto i : locally_owned_dofs)
+                          distributed_system->rhs[i] = rhs[i];
+                        distributed_system->rhs.compress(
+                          dealii::VectorOperation::insert);
+                        tangent_solver->solve(distributed_system->matrix,
+                                              distributed_system->update,
+                                              distributed_system->rhs,
+                                              linear_tolerance);
+                        // Every process continues with the whole update.
+                        update = distributed_system->update;
+                      }
+                    else
+                      tangent_solver->solve(system_matrix,
+                                            update,
+                                            rhs,
+                                            linear_tolerance);
                   }
                   previous_norm = norm;
                   update *= -1.0;
@@ -1014,7 +1181,8 @@ namespace surfin
               for (const auto &response : responses)
                 if (response.active)
                   deepest = std::max(deepest, -response.gap);
-              if (deepest <= max_penetration)
+              if (dealii::Utilities::MPI::max(deepest, communicator) <=
+                  max_penetration)
                 return true;
               for (unsigned int p = 0; p < n_contact_points; ++p)
                 trial.contact[p].multiplier = responses[p].pressure;
@@ -1076,6 +1244,8 @@ namespace surfin
               }
             history.position = contact_point_position(face, q);
           }
+      mean_slip    = dealii::Utilities::MPI::sum(mean_slip, communicator);
+      contact_area = dealii::Utilities::MPI::sum(contact_area, communicator);
       if (contact_area > 0.0)
         {
           mean_slip /= contact_area;
@@ -1173,6 +1343,9 @@ namespace surfin
               slipping += response.slipping ? 1 : 0;
               deepest = std::max(deepest, -response.gap);
             }
+        active   = dealii::Utilities::MPI::sum(active, communicator);
+        slipping = dealii::Utilities::MPI::sum(slipping, communicator);
+        deepest  = dealii::Utilities::MPI::max(deepest, communicator);
         result.max_penetration = std::max(result.max_penetration, deepest);
         csv << stage << ',' << drag << ',' << drag / parameters.drag_velocity
             << ',' << -contact_force[0] << ',' << contact_force[1];
@@ -1228,7 +1401,9 @@ namespace surfin
         unsigned int cuts = 0;
         while (current < target - 1e-12 * nominal)
           {
-            if (const int signal = base::InterruptHandler::received())
+            // Collective: the processes stop at the same increment.
+            if (const int signal = dealii::Utilities::MPI::max(
+                  base::InterruptHandler::received(), communicator))
               throw PassoverInterrupted{signal};
             const double value = std::min(current + step, target);
             const auto [ok, newton] =
@@ -1365,6 +1540,12 @@ namespace surfin
       result.alpha_res =
         std::atan2(result.mu_z, result.mu_x) * 180.0 / 3.14159265358979323846;
 
+      // Each process wore the tool at its own contact points.
+      volume = dealii::Utilities::MPI::sum(volume, communicator);
+      dealii::Utilities::MPI::sum<double>(dealii::make_array_view(nodal_volume),
+                                          communicator,
+                                          dealii::make_array_view(
+                                            nodal_volume));
       result.volume_per_cycle = volume;
       double grid_volume      = 0.0;
       for (const double v : nodal_volume)
@@ -1402,12 +1583,15 @@ namespace surfin
       const unsigned int     n_q = dealii::Utilities::pow(2, dim);
       dealii::Vector<double> von_mises(triangulation.n_active_cells()),
         plastic_strain(triangulation.n_active_cells());
+      const std::vector<materials::PlasticState> states = all_plastic_states();
+      if (!is_root())
+        return;
       const std::vector<dealii::Tensor<2, 3>> deformation_gradients =
         accepted_deformation_gradients();
       for (unsigned int c = 0; c < triangulation.n_active_cells(); ++c)
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            const auto                 &state = accepted.plastic[c * n_q + q];
+            const auto                 &state = states[c * n_q + q];
             const dealii::Tensor<2, 3> &F = deformation_gradients[c * n_q + q];
             const dealii::Tensor<2, 3>  sigma =
               material->piola_stress(F, state) * transpose(F) / determinant(F);
@@ -1441,6 +1625,8 @@ namespace surfin
     void
     WearRunover<dim>::write_tool(const unsigned int passover) const
     {
+      if (!is_root())
+        return;
       const std::string stem = parameters.output_directory + "/tool-" +
                                dealii::Utilities::int_to_string(passover, 4);
       std::ofstream csv(stem + ".csv");
@@ -1551,6 +1737,8 @@ namespace surfin
       const double                       cycles,
       const std::vector<PassoverResult> &results) const
     {
+      if (!is_root())
+        return;
       const std::string file = parameters.output_directory + "/restart.bin";
       {
         std::ofstream out(file + ".new", std::ios::binary);
@@ -1601,7 +1789,8 @@ namespace surfin
     {
       const std::string &dir = parameters.output_directory;
       prepare_output_directory(dir);
-      write_used_parameters(prm, dir);
+      if (is_root())
+        write_used_parameters(prm, dir);
 
       unsigned int                passover = 0;
       double                      cycles   = 0.0;
@@ -1616,15 +1805,26 @@ namespace surfin
       if (dim == 3)
         std::cout << " x " << period_z;
       std::cout << " mm, " << triangulation.n_active_cells() << " cells, "
-                << dof_handler.n_dofs() << " unknowns, " << n_contact_points
+                << dof_handler.n_dofs() << " unknowns, "
+                << dealii::Utilities::MPI::sum(n_contact_points, communicator)
                 << " contact points, F_ext = " << applied_force
-                << (dim == 2 ? " N/mm" : " N") << std::endl;
+                << (dim == 2 ? " N/mm" : " N");
+      if (distributed())
+        std::cout << ", " << n_processes << " MPI processes";
+      std::cout << std::endl;
 
       std::string                  stop_reason = "target cycles reached";
       dealii::Timer                wall;
       unsigned int                 done = 0;
       const base::InterruptHandler interrupt_handler;
       auto summarise = [&](const bool completed, const std::string &reason) {
+        // The peak resident memory of all processes (getrusage: kB).
+        rusage usage;
+        getrusage(RUSAGE_SELF, &usage);
+        const double memory =
+          dealii::Utilities::MPI::sum(usage.ru_maxrss / 1024.0, communicator);
+        if (!is_root())
+          return;
         std::ofstream out(dir + "/summary.json");
         const auto    times = computing_timer.get_summary_data(
           dealii::TimerOutput::total_wall_time);
@@ -1653,6 +1853,8 @@ namespace surfin
               << ",\n";
         out << "  \"worn_volume\": " << tool_surface->worn_volume() << ",\n"
             << "  \"passovers_this_run\": " << done << ",\n"
+            << "  \"mpi_processes\": " << n_processes << ",\n"
+            << "  \"peak_memory_MB\": " << memory << ",\n"
             << "  \"wall_time\": " << wall.wall_time() << ",\n"
             << "  \"wall_time_assembly\": " << time_of("assembly") << ",\n"
             << "  \"wall_time_solve\": " << time_of("solve") << "\n}\n";
@@ -1678,9 +1880,12 @@ namespace surfin
           const double        start = wall.wall_time();
           try
             {
-              std::ofstream csv(dir + "/passover-" +
-                                dealii::Utilities::int_to_string(passover, 4) +
-                                ".csv");
+              // The root writes; elsewhere the stream stays closed.
+              std::ofstream csv;
+              if (is_root())
+                csv.open(dir + "/passover-" +
+                         dealii::Utilities::int_to_string(passover, 4) +
+                         ".csv");
               result = run_passover(passover, cycles, nodal_volume, csv);
             }
           catch (const PassoverInterrupted &interrupted)
@@ -1717,6 +1922,8 @@ namespace surfin
           if (max_depth > 0.0)
             M = std::floor(parameters.maximum_depth_ratio *
                            parameters.element_size / max_depth);
+          if (parameters.max_cycles_per_passover > 0.0)
+            M = std::min(M, std::floor(parameters.max_cycles_per_passover));
           M = std::max(1.0, std::min(M, remaining));
           for (double &d : depth)
             d *= M;
@@ -1734,7 +1941,8 @@ namespace surfin
                               tool_surface->wear_depth().end());
           results.push_back(result);
           ++done;
-          write_wear_history(dir + "/wear_history.csv", results);
+          if (is_root())
+            write_wear_history(dir + "/wear_history.csv", results);
           write_tool(passover);
           write_restart(passover, cycles, results);
 

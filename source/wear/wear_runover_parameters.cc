@@ -159,6 +159,15 @@ namespace surfin
                         dealii::Patterns::Double(),
                         "delta_max of (3.34): the upscaling M keeps M max "
                         "V_W <= delta_max l_e.");
+      prm.declare_entry("max cycles per passover",
+                        "0",
+                        dealii::Patterns::Double(0.0),
+                        "An upper bound of the upscaling M besides "
+                        "delta_max (0: none). Where a cycle wears so little "
+                        "that delta_max would let one passover stand for the "
+                        "whole target (the scarab scene: 1e-5 mm in 10k "
+                        "cycles), this sets how often the friction of the "
+                        "wearing tool is measured.");
       prm.declare_entry("target cycles",
                         "300000",
                         dealii::Patterns::Double(),
@@ -212,7 +221,8 @@ namespace surfin
         "(doc/benchmarks/wear_runover_linear_solver.md). automatic: KLU in "
         "2d; in 3d GMRES with reused UMFPACK below 10000 unknowns (at 5376 "
         "both GMRES methods take the same time, at 1800 AMG is 1.5 times "
-        "slower), GMRES with AMG above.");
+        "slower), GMRES with AMG above; on several MPI processes GMRES with "
+        "AMG always (the only method for the distributed tangent).");
       prm.declare_entry("GMRES iterations",
                         "0",
                         dealii::Patterns::Integer(0),
@@ -297,8 +307,10 @@ namespace surfin
             "elements of " +
             std::to_string(contact_element_factor * element_size) + " mm)");
       });
+      // k_f from the initial yield stress of the sheet's hardening law
+      // (Swift: K_s eps_0^n).
       const double yield_stress = material.model == "J2 plasticity"
-                                    ? material.hardening.initial_yield_stress
+                                    ? material.hardening.yield_stress(0.0)
                                     : 0.0;
       in_subsection(prm, "contact", [&]() {
         friction.parse_parameters(prm, yield_stress);
@@ -358,7 +370,8 @@ namespace surfin
                           "target cycles",
                           "must be at least 1 (is " + prm.get("target cycles") +
                             ")");
-        max_passovers       = prm.get_integer("max passovers");
+        max_cycles_per_passover = prm.get_double("max cycles per passover");
+        max_passovers           = prm.get_integer("max passovers");
         grid_spacing_factor = get_positive_double(prm, "grid spacing factor");
         require_parameter(archard_law == ArchardLaw::dissipation ||
                             friction.type ==

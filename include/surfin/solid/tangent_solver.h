@@ -5,6 +5,8 @@
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <surfin/solid/refactoring_lu.h>
@@ -26,21 +28,21 @@ namespace surfin
      * with a nearly singular preconditioner it can be far below the true
      * residual (see TangentSolver).
      */
-    template <typename Preconditioner>
+    template <typename MatrixType, typename VectorType, typename Preconditioner>
     unsigned int
-    solve_with_gmres(const dealii::SparseMatrix<double> &matrix,
-                     dealii::Vector<double>             &x,
-                     const dealii::Vector<double>       &rhs,
-                     const Preconditioner               &preconditioner,
-                     const unsigned int                  max_iterations,
-                     const double                        tolerance)
+    solve_with_gmres(const MatrixType     &matrix,
+                     VectorType           &x,
+                     const VectorType     &rhs,
+                     const Preconditioner &preconditioner,
+                     const unsigned int    max_iterations,
+                     const double          tolerance)
     {
       dealii::SolverControl control(max_iterations, tolerance, false, false);
-      dealii::SolverGMRES<dealii::Vector<double>> gmres(
+      dealii::SolverGMRES<VectorType> gmres(
         control,
-        dealii::SolverGMRES<dealii::Vector<double>>::AdditionalData(
+        typename dealii::SolverGMRES<VectorType>::AdditionalData(
           max_iterations + 2, true));
-      x.reinit(rhs.size());
+      x.reinit(rhs);
       gmres.solve(matrix, x, rhs, preconditioner);
       return control.last_step();
     }
@@ -101,6 +103,14 @@ namespace surfin
             const dealii::Vector<double>       &rhs,
             const double                        tolerance);
 
+      /// The same for a matrix and vectors distributed over MPI processes
+      /// (collective); GMRES with AMG only.
+      void
+      solve(const dealii::TrilinosWrappers::SparseMatrix &matrix,
+            dealii::TrilinosWrappers::MPI::Vector        &x,
+            const dealii::TrilinosWrappers::MPI::Vector  &rhs,
+            const double                                  tolerance);
+
       /// The near null space of the matrices for multigrid: per mode, which
       /// unknowns it moves. For a periodic cut-out these are the
       /// translations (dealii::DoFTools::extract_constant_modes()); rotations
@@ -122,12 +132,22 @@ namespace surfin
       /// GMRES on @p matrix with the current factors or hierarchy as the
       /// preconditioner; whether it met @p tolerance (true residual) within
       /// @p max_iterations.
+      template <typename MatrixType, typename VectorType>
       bool
-      solve_with_preconditioner(const dealii::SparseMatrix<double> &matrix,
-                                dealii::Vector<double>             &x,
-                                const dealii::Vector<double>       &rhs,
-                                const double                        tolerance,
+      solve_with_preconditioner(const MatrixType  &matrix,
+                                VectorType        &x,
+                                const VectorType  &rhs,
+                                const double       tolerance,
                                 const unsigned int max_iterations);
+
+      /// The GMRES methods: GMRES with the factors or hierarchy of an
+      /// earlier matrix where they still serve, else with fresh ones.
+      template <typename MatrixType, typename VectorType>
+      void
+      solve_iteratively(const MatrixType &matrix,
+                        VectorType       &x,
+                        const VectorType &rhs,
+                        const double      tolerance);
 
       /// A fresh multigrid hierarchy may take this many times the budget of
       /// a reused one before the solve counts as failed: the budget bounds
@@ -143,8 +163,7 @@ namespace surfin
       dealii::TrilinosWrappers::PreconditionAMG::AdditionalData  amg_data;
       /// Whether umfpack or amg holds factors of an earlier matrix of the
       /// pattern that the next solve may reuse.
-      bool                   factors_valid = false;
-      dealii::Vector<double> residual;
+      bool factors_valid = false;
     };
 
   } // namespace solid

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <deal.II/base/index_set.h>
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -8,6 +10,8 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/lac/vector.h>
 
 #include <surfin/materials/friction_law.h>
@@ -67,12 +71,13 @@ namespace surfin
       double       average_to           = 2.0;
 
       // wear
-      ArchardLaw   archard_law         = ArchardLaw::dissipation;
-      double       wear_coefficient    = 1e-9;
-      double       maximum_depth_ratio = 0.02;
-      double       target_cycles       = 300000.0;
-      unsigned int max_passovers       = 1000;
-      double       grid_spacing_factor = 0.5;
+      ArchardLaw   archard_law             = ArchardLaw::dissipation;
+      double       wear_coefficient        = 1e-9;
+      double       maximum_depth_ratio     = 0.02;
+      double       target_cycles           = 300000.0;
+      double       max_cycles_per_passover = 0.0;
+      unsigned int max_passovers           = 1000;
+      double       grid_spacing_factor     = 0.5;
 
       // solver
       unsigned int max_newton_iterations = 25;
@@ -148,6 +153,18 @@ namespace surfin
      * Each increment: Newton with the exact tangent, inside Uzawa
      * iterations of the contact multipliers until the penetration is below
      * its tolerance.
+     *
+     * On several MPI processes the data stay replicated and the work is
+     * split: every process holds the whole sheet mesh, the solution, the
+     * tool and its wear grid (small: the sheet is one coarse mesh of some
+     * 10^4 cells); each one assembles its own contiguous range of cells and
+     * the contact points on their bottom faces, and the tangent is one
+     * Trilinos matrix distributed by rows, solved by GMRES with AMG. The
+     * residual, the forces and the worn volumes are summed over the
+     * processes, the Newton update is gathered, so every decision (Newton,
+     * line search, cut-back, rezoning) is taken alike on every process.
+     * p4est would not save memory here: it keeps the whole coarse mesh on
+     * every process as well.
      */
     template <int dim>
     class WearRunover
@@ -156,7 +173,9 @@ namespace surfin
       static void
       declare_parameters(dealii::ParameterHandler &prm);
 
-      explicit WearRunover(dealii::ParameterHandler &prm);
+      /// @p communicator: the processes that share the run.
+      WearRunover(dealii::ParameterHandler &prm,
+                  const MPI_Comm            communicator = MPI_COMM_WORLD);
 
       /// Passovers until the target cycle count; returns their results.
       std::vector<PassoverResult>
@@ -193,14 +212,32 @@ namespace surfin
         return accepted_deflection;
       }
 
-      /// The contact pressure at each contact point after the last
-      /// accepted increment (zero where the contact is open).
+      /// The contact pressure at each contact point of this process after
+      /// the last accepted increment (zero where the contact is open).
       std::vector<double>
       contact_pressures() const;
 
     private:
       WearRunoverParameters     parameters;
       dealii::ParameterHandler &prm;
+
+      const MPI_Comm     communicator;
+      const unsigned int n_processes, this_process;
+      /// Process p assembles the cells with active cell index in
+      /// [first_cell[p], first_cell[p + 1]) (their subdomain id is p).
+      std::vector<unsigned int> first_cell;
+      /// The rows of the distributed tangent this process owns.
+      dealii::IndexSet locally_owned_dofs;
+      bool
+      distributed() const
+      {
+        return n_processes > 1;
+      }
+      bool
+      is_root() const
+      {
+        return this_process == 0;
+      }
 
       std::unique_ptr<ToolSurface<dim>>         tool_surface;
       std::unique_ptr<materials::SolidMaterial> material;
@@ -244,10 +281,22 @@ namespace surfin
                             dealii::types::global_dof_index>>
         periodic_pairs;
 
+      /// The tangent on one process; on several, distributed_system
+      /// instead.
       dealii::SparsityPattern      sparsity_pattern;
       dealii::SparseMatrix<double> system_matrix;
+      /// The tangent distributed by rows, with its right-hand side and
+      /// solution; made only on several processes (Trilinos objects need
+      /// MPI).
+      struct DistributedSystem
+      {
+        dealii::TrilinosWrappers::SparseMatrix matrix;
+        dealii::TrilinosWrappers::MPI::Vector  rhs, update;
+      };
+      std::unique_ptr<DistributedSystem> distributed_system;
 
-      /// The contact points: Gauss points of the sheet's bottom faces.
+      /// The contact points: Gauss points of the bottom faces of this
+      /// process' cells.
       struct ContactFace
       {
         std::vector<dealii::types::global_dof_index> dofs;
@@ -306,6 +355,14 @@ namespace surfin
       /// The contact points on the bottom faces of the current mesh.
       void
       setup_contact_faces();
+      /// The accepted plastic states of all cells (each process updates
+      /// only its own; collective).
+      std::vector<materials::PlasticState>
+      all_plastic_states() const;
+      /// The accepted contact histories of all processes' contact points,
+      /// in the order of the processes (collective).
+      std::vector<ContactPointHistory<dim>>
+      all_contact_histories() const;
       /// The F-bar deformation gradient of the accepted state at every
       /// quadrature point (QGauss(2), cell after cell).
       std::vector<dealii::Tensor<2, 3>>
@@ -377,6 +434,7 @@ namespace surfin
       accept_increment(std::vector<double> &nodal_volume,
                        double              &volume,
                        PassoverResult      &result);
+      /// Collective; the root process writes.
       void
       write_sheet_vtu(const std::string &name) const;
       void

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""The scarab study of thesis 3.4.2 with parameter_files/wear_runover/scarab_honeycomb_3d.prm:
+the honeycomb slid at 0 and 30 deg with the dissipation- and the pressure-based
+Archard law, and the flat tool of the 0 deg cut-out with the dissipation law,
+each to 10k cycles. A cycle wears so little (about 1e-9 mm) that delta_max
+would let the first passover stand for all 10k cycles; 'wear/max cycles per
+passover' (default here 5000) sets how often the friction of the wearing tool
+is measured, and one last passover of one cycle measures it at 10k cycles.
+
+Writes doc/benchmarks/wear_runover_scarab_study.md (m_bar and mu_bar at 0 and
+10k cycles, the largest wear depth d_W^max of the structured and the flat
+tool, the cost of each run) and three PNGs: the friction against the cycles
+(figure 3.16), m_bar against the tool's total worn volume (figure 3.17) and
+the wear-depth maps after 10k cycles (figure 3.18).
+
+Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
+       [--element-size 0.025] [--cycles-per-passover 5000] [--processes 1]"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(ROOT, "contrib", "plotting"))
+from plot_wear import read_csv  # noqa: E402
+
+SCENE = os.path.join(ROOT, "parameter_files/wear_runover/scarab_honeycomb_3d.prm")
+# The flat tool with the cut-out of the 0 deg honeycomb (lambda = p, lambda_lat = sqrt(3) p).
+FLAT = ["tool/shape=flat", "tool/wavelength=0.14", "tool/invariant width=0.242487113059643"]
+RUNS = [("0 deg", "dissipation", ["tool/sliding angle=0"]),
+        ("0 deg", "pressure", ["tool/sliding angle=0"]),
+        ("30 deg", "dissipation", ["tool/sliding angle=30"]),
+        ("30 deg", "pressure", ["tool/sliding angle=30"]),
+        ("flat", "dissipation", FLAT)]
+
+
+def run(args, folder, law, settings):
+    launcher = []
+    if args.processes > 1:
+        launcher = ["mpirun", "-np", str(args.processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    command = launcher + [args.binary, SCENE, "--output", folder]
+    for setting in settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
+                               "wear/target cycles=10001",
+                               f"wear/max cycles per passover={args.cycles_per_passover}",
+                               "output/sheet vtu every=0", "output/print timing=false"]:
+        command += ["--set", setting]
+    completed = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
+    if completed.returncode:
+        raise SystemExit(f"{folder}: {completed.stderr.strip()}")
+    history = read_csv(os.path.join(folder, "wear_history.csv"))
+    tools = sorted(glob.glob(os.path.join(folder, "tool-*.csv")))
+    tool = read_csv(tools[-1])
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    before = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
+    worn = [0.0]
+    for M, volume in zip(history["upscaling"], history["worn_volume_per_cycle"]):
+        worn.append(worn[-1] + M * volume)
+    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/wear_runover"))
+    parser.add_argument("--element-size", type=float, default=0.025)
+    parser.add_argument("--cycles-per-passover", type=float, default=5000)
+    parser.add_argument("--processes", type=int, default=1)
+    args = parser.parse_args()
+
+    results = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for k, (direction, law, settings) in enumerate(RUNS):
+            results[(direction, law)] = run(args, os.path.join(tmp, f"run{k}"), law, settings)
+            r = results[(direction, law)]
+            print(direction, law, r["history"]["m"], r["history"]["mu_x"], r["summary"]["wall_time"], flush=True)
+
+    tag = f"{1000 * args.element_size:g}um"
+    stem = os.path.join(ROOT, "doc", "benchmarks", "wear_runover_scarab_study")
+    styles = {"0 deg": "o-", "30 deg": "s--", "flat": "^:"}
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4))
+    for (direction, law), r in results.items():
+        label = f"{direction}, {law}"
+        axes[0 if law == "dissipation" else 1].plot(r["before"], r["history"]["m"], styles[direction], label=label)
+        axes[2].plot(r["before"], r["history"]["mu_x"], styles[direction], label=label)
+    for ax, title in zip(axes, ["m_bar, dissipation-based Archard", "m_bar, pressure-based Archard",
+                                "mu_bar (mu_x)"]):
+        ax.set_xlabel("cycles before the passover")
+        ax.set_title(title)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{stem}_{tag}_friction.png", dpi=120)
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for ax, direction in zip(axes, ["0 deg", "30 deg"]):
+        for law in ["dissipation", "pressure"]:
+            r = results[(direction, law)]
+            ax.plot(r["worn"][:-1], r["history"]["m"], "o-" if law == "dissipation" else "s--", label=law)
+        ax.set_xlabel("total worn volume of the tool before the passover (mm^3)")
+        ax.set_ylabel("m_bar")
+        ax.set_title(direction)
+        ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{stem}_{tag}_worn_volume.png", dpi=120)
+
+    fig, axes = plt.subplots(3, 2, figsize=(12, 10))
+    for ax, key in zip(axes.flat, [("0 deg", "dissipation"), ("0 deg", "pressure"), ("30 deg", "dissipation"),
+                                   ("30 deg", "pressure"), ("flat", "dissipation")]):
+        tool = results[key]["tool"]
+        im = ax.tricontourf(tool["x"], tool["z"], [1e6 * w for w in tool["wear_depth"]], 30)
+        fig.colorbar(im, ax=ax, label="wear depth (nm)")
+        ax.set_title(f"{key[0]}, {key[1]}: after 10k cycles")
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("z (mm)")
+        ax.set_aspect("equal")
+    axes.flat[-1].axis("off")
+    fig.tight_layout()
+    fig.savefig(f"{stem}_{tag}_wear_depth.png", dpi=120)
+
+    with open(f"{stem}_{tag}.md", "w") as f:
+        f.write(f"# wear_runover: the scarab study of thesis 3.4.2 at l_e = {1000 * args.element_size:g} um\n\n"
+                "Written by `contrib/benchmarks/wear_runover_scarab_study.py` from "
+                "`parameter_files/wear_runover/scarab_honeycomb_3d.prm` (t_ext = 1250 MPa, DP600 Swift sheet, "
+                "combined friction mu = 0.15, m = 0.34, K = 1e-9 mm^2/N), "
+                f"`sheet/element size = {args.element_size}`, at most {args.cycles_per_passover:g} cycles per "
+                f"passover, {args.processes} MPI process(es). m_bar = F_x / (A k_f) with k_f = 89.75 MPa, "
+                "mu_bar = mu_x = F_x / F_N, over the drag window [1, 2] lambda.\n\n"
+                "| direction | Archard law | m_bar at 0 cycles | m_bar at 10k | mu_bar at 0 | mu_bar at 10k | "
+                "d_W^max after 10k cycles (nm) | total worn volume (mm^3) | passovers | Newton iterations | "
+                "wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for (direction, law), r in results.items():
+            h = r["history"]
+            f.write(f"| {direction} | {law} | {h['m'][0]:.4f} | {h['m'][-1]:.4f} | {h['mu_x'][0]:.4f} | "
+                    f"{h['mu_x'][-1]:.4f} | {1e6 * h['max_wear_depth'][-1]:.2f} | {r['worn'][-1]:.3e} | "
+                    f"{len(h['m'])} | {int(sum(h['newton']))} | {r['summary']['wall_time']:.0f} |\n")
+        flat = results[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
+        f.write("\nd_W^max of the structured tool against the flat one (dissipation law): "
+                + ", ".join(f"{d} {results[(d, 'dissipation')]['history']['max_wear_depth'][-1] / flat:.1f} times"
+                            for d in ["0 deg", "30 deg"]) + ".\n\n"
+                f"![friction against cycles](wear_runover_scarab_study_{tag}_friction.png)\n\n"
+                f"![m_bar against worn volume](wear_runover_scarab_study_{tag}_worn_volume.png)\n\n"
+                f"![wear depth](wear_runover_scarab_study_{tag}_wear_depth.png)\n")
+    print("wrote", os.path.relpath(f"{stem}_{tag}.md", ROOT))
+
+
+if __name__ == "__main__":
+    main()
