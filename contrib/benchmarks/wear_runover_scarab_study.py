@@ -53,8 +53,12 @@ def run(args, folder, law, settings):
                                "output/sheet vtu every=0", "output/print timing=false"]:
         command += ["--set", setting]
     completed = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
+    # A run that stops keeps its completed passovers; the report says where it stopped.
+    failure = ""
     if completed.returncode:
-        raise SystemExit(f"{folder}: {completed.stderr.strip()}")
+        failure = completed.stderr.strip().removeprefix("wear_runover: error: ").split("; the ")[0]
+    if not os.path.exists(os.path.join(folder, "wear_history.csv")):
+        return {"history": None, "failure": failure}
     history = read_csv(os.path.join(folder, "wear_history.csv"))
     tools = sorted(glob.glob(os.path.join(folder, "tool-*.csv")))
     tool = read_csv(tools[-1])
@@ -64,7 +68,8 @@ def run(args, folder, law, settings):
     worn = [0.0]
     for M, volume in zip(history["upscaling"], history["worn_volume_per_cycle"]):
         worn.append(worn[-1] + M * volume)
-    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary}
+    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary,
+            "failure": failure}
 
 
 def main():
@@ -80,13 +85,14 @@ def main():
         for k, (direction, law, settings) in enumerate(RUNS):
             results[(direction, law)] = run(args, os.path.join(tmp, f"run{k}"), law, settings)
             r = results[(direction, law)]
-            print(direction, law, r["history"]["m"], r["history"]["mu_x"], r["summary"]["wall_time"], flush=True)
+            print(direction, law, r["history"] and r["history"]["m"], r["failure"], flush=True)
+    completed = {key: r for key, r in results.items() if r["history"]}
 
     tag = f"{1000 * args.element_size:g}um"
     stem = os.path.join(ROOT, "doc", "benchmarks", "wear_runover_scarab_study")
     styles = {"0 deg": "o-", "30 deg": "s--", "flat": "^:"}
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
-    for (direction, law), r in results.items():
+    for (direction, law), r in completed.items():
         label = f"{direction}, {law}"
         axes[0 if law == "dissipation" else 1].plot(r["before"], r["history"]["m"], styles[direction], label=label)
         axes[2].plot(r["before"], r["history"]["mu_x"], styles[direction], label=label)
@@ -101,7 +107,9 @@ def main():
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, direction in zip(axes, ["0 deg", "30 deg"]):
         for law in ["dissipation", "pressure"]:
-            r = results[(direction, law)]
+            r = completed.get((direction, law))
+            if r is None:
+                continue
             ax.plot(r["worn"][:-1], r["history"]["m"], "o-" if law == "dissipation" else "s--", label=law)
         ax.set_xlabel("total worn volume of the tool before the passover (mm^3)")
         ax.set_ylabel("m_bar")
@@ -113,10 +121,15 @@ def main():
     fig, axes = plt.subplots(3, 2, figsize=(12, 10))
     for ax, key in zip(axes.flat, [("0 deg", "dissipation"), ("0 deg", "pressure"), ("30 deg", "dissipation"),
                                    ("30 deg", "pressure"), ("flat", "dissipation")]):
-        tool = results[key]["tool"]
+        if key not in completed:
+            ax.set_title(f"{key[0]}, {key[1]}: no passover completed")
+            ax.axis("off")
+            continue
+        tool = completed[key]["tool"]
         im = ax.tricontourf(tool["x"], tool["z"], [1e6 * w for w in tool["wear_depth"]], 30)
         fig.colorbar(im, ax=ax, label="wear depth (nm)")
-        ax.set_title(f"{key[0]}, {key[1]}: after 10k cycles")
+        cycles = completed[key]["history"]["cycles"][-1]
+        ax.set_title(f"{key[0]}, {key[1]}: after {cycles:.0f} cycles")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("z (mm)")
         ax.set_aspect("equal")
@@ -132,18 +145,26 @@ def main():
                 f"`sheet/element size = {args.element_size}`, at most {args.cycles_per_passover:g} cycles per "
                 f"passover, {args.processes} MPI process(es). m_bar = F_x / (A k_f) with k_f = 89.75 MPa, "
                 "mu_bar = mu_x = F_x / F_N, over the drag window [1, 2] lambda.\n\n"
-                "| direction | Archard law | m_bar at 0 cycles | m_bar at 10k | mu_bar at 0 | mu_bar at 10k | "
-                "d_W^max after 10k cycles (nm) | total worn volume (mm^3) | passovers | Newton iterations | "
-                "wall time (s) |\n|---|---|---|---|---|---|---|---|---|---|---|\n")
+                "| direction | Archard law | m_bar at 0 cycles | m_bar at the last passover | mu_bar at 0 | "
+                "mu_bar at the last passover | "
+                "cycles reached | d_W^max then (nm) | total worn volume (mm^3) | passovers | Newton iterations | "
+                "wall time (s) | stopped |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
         for (direction, law), r in results.items():
             h = r["history"]
+            if h is None:
+                f.write(f"| {direction} | {law} | | | | | 0 | | | | | | {r['failure']} |\n")
+                continue
             f.write(f"| {direction} | {law} | {h['m'][0]:.4f} | {h['m'][-1]:.4f} | {h['mu_x'][0]:.4f} | "
-                    f"{h['mu_x'][-1]:.4f} | {1e6 * h['max_wear_depth'][-1]:.2f} | {r['worn'][-1]:.3e} | "
-                    f"{len(h['m'])} | {int(sum(h['newton']))} | {r['summary']['wall_time']:.0f} |\n")
-        flat = results[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
-        f.write("\nd_W^max of the structured tool against the flat one (dissipation law): "
-                + ", ".join(f"{d} {results[(d, 'dissipation')]['history']['max_wear_depth'][-1] / flat:.1f} times"
-                            for d in ["0 deg", "30 deg"]) + ".\n\n"
+                    f"{h['mu_x'][-1]:.4f} | {h['cycles'][-1]:.0f} | {1e6 * h['max_wear_depth'][-1]:.2f} | "
+                    f"{r['worn'][-1]:.3e} | {len(h['m'])} | {int(sum(h['newton']))} | "
+                    f"{r['summary']['wall_time']:.0f} | {r['failure'] or 'no'} |\n")
+        if ("flat", "dissipation") in completed:
+            flat = completed[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
+            f.write("\nd_W^max of the structured tool against the flat one (dissipation law, each at the cycles "
+                    "it reached): " + ", ".join(
+                        f"{d} {completed[(d, 'dissipation')]['history']['max_wear_depth'][-1] / flat:.1f} times"
+                        for d in ["0 deg", "30 deg"] if (d, "dissipation") in completed) + ".\n")
+        f.write("\n"
                 f"![friction against cycles](wear_runover_scarab_study_{tag}_friction.png)\n\n"
                 f"![m_bar against worn volume](wear_runover_scarab_study_{tag}_worn_volume.png)\n\n"
                 f"![wear depth](wear_runover_scarab_study_{tag}_wear_depth.png)\n")
