@@ -17,7 +17,7 @@ import math
 import os
 import tempfile
 
-from wear_runover_runs import run_first_passover
+from wear_runover_runs import mpirun, run_first_passover
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/sinusoid_45deg_3d.prm")
@@ -32,11 +32,10 @@ def main():
     args = parser.parse_args()
 
     cores = os.cpu_count()
-    mpirun = ["mpirun", "-np", str(args.processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     configurations = [
         ("1 process, 1 thread", [], {"DEAL_II_NUM_THREADS": "1"}),
         (f"1 process, {cores} threads", [], {}),
-        (f"{args.processes} processes, 1 thread each", mpirun, {}),
+        (f"{args.processes} processes, 1 thread each", mpirun(args.processes), {}),
     ]
     settings = ["output/print timing=false"] + args.settings
     rows = []

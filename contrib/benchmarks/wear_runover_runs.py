@@ -1,19 +1,24 @@
-"""One first passover of a wear_runover scene, as the benchmark scripts run it."""
+"""Runs of a wear_runover scene, as the benchmark scripts start them."""
 import csv
 import json
 import os
 import subprocess
 
 
-def run_first_passover(binary, scene, folder, settings, launcher=(), environment=None):
-    """Runs @p scene into @p folder with one passover, no sheet VTU and the
-    extra "subsection/name=value" @p settings, started by @p launcher (e.g.
-    mpirun and its options) with the extra @p environment variables. Returns
-    the summary, the row of the passover in wear_history.csv (None if it
-    failed) and the error message up to where it names the (temporary) output
-    folder."""
-    args = list(launcher) + [binary, scene, "--output", folder, "--set", "wear/max passovers=1",
-                             "--set", "output/sheet vtu every=0"]
+def mpirun(processes):
+    """The launcher of @p processes MPI processes (Open MPI starts them as
+    root only when told)."""
+    return ["mpirun", "-np", str(processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+
+
+def run_scene(binary, scene, folder, settings, launcher=(), environment=None):
+    """Runs @p scene into @p folder with no sheet VTU and the extra
+    "subsection/name=value" @p settings, started by @p launcher (e.g.
+    mpirun()) with the extra @p environment variables. Returns the summary,
+    the rows of wear_history.csv (the passovers completed, also when the run
+    stopped) and the error message up to where it names the (temporary)
+    output folder."""
+    args = list(launcher) + [binary, scene, "--output", folder, "--set", "output/sheet vtu every=0"]
     for setting in settings:
         args += ["--set", setting]
     env = dict(os.environ, **(environment or {}))
@@ -26,6 +31,14 @@ def run_first_passover(binary, scene, folder, settings, launcher=(), environment
     if os.path.exists(history):
         with open(history) as f:
             rows = list(csv.DictReader(f))
-    return {"summary": summary, "passover": rows[0] if rows else None,
+    return {"summary": summary, "history": rows,
             "error": completed.stderr.strip().removeprefix("wear_runover: error: ").split("; the ")[0]
             if completed.returncode else ""}
+
+
+def run_first_passover(binary, scene, folder, settings, launcher=(), environment=None):
+    """run_scene() for one passover; "passover" is its row of
+    wear_history.csv (None if it failed)."""
+    run = run_scene(binary, scene, folder, ["wear/max passovers=1"] + list(settings), launcher, environment)
+    run["passover"] = run["history"][0] if run["history"] else None
+    return run

@@ -17,9 +17,7 @@ Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
        [--element-size 0.025] [--cycles-per-passover 5000] [--processes 1]"""
 import argparse
 import glob
-import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -30,7 +28,8 @@ import matplotlib.pyplot as plt
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "contrib", "plotting"))
-from plot_wear import read_csv  # noqa: E402
+from plot_wear import before_each_passover, read_csv  # noqa: E402
+from wear_runover_runs import mpirun, run_scene  # noqa: E402
 
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/scarab_honeycomb_3d.prm")
 # The flat tool with the cut-out of the 0 deg honeycomb (lambda = p, lambda_lat = sqrt(3) p).
@@ -43,33 +42,21 @@ RUNS = [("0 deg", "dissipation", ["tool/sliding angle=0"]),
 
 
 def run(args, folder, law, settings):
-    launcher = []
-    if args.processes > 1:
-        launcher = ["mpirun", "-np", str(args.processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
-    command = launcher + [args.binary, SCENE, "--output", folder]
-    for setting in settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
-                               "wear/target cycles=10001",
-                               f"wear/max cycles per passover={args.cycles_per_passover}",
-                               "output/sheet vtu every=0", "output/print timing=false"]:
-        command += ["--set", setting]
-    completed = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False)
-    # A run that stops keeps its completed passovers; the report says where it stopped.
-    failure = ""
-    if completed.returncode:
-        failure = completed.stderr.strip().removeprefix("wear_runover: error: ").split("; the ")[0]
-    if not os.path.exists(os.path.join(folder, "wear_history.csv")):
-        return {"history": None, "failure": failure}
+    """The study's run of @p law with the scene's @p settings; a run that stops
+    keeps its completed passovers, and "failure" says where it stopped."""
+    run = run_scene(args.binary, SCENE, folder,
+                    settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
+                                "wear/target cycles=10001",
+                                f"wear/max cycles per passover={args.cycles_per_passover}",
+                                "output/print timing=false"],
+                    mpirun(args.processes) if args.processes > 1 else ())
+    if not run["history"]:
+        return {"history": None, "failure": run["error"]}
     history = read_csv(os.path.join(folder, "wear_history.csv"))
-    tools = sorted(glob.glob(os.path.join(folder, "tool-*.csv")))
-    tool = read_csv(tools[-1])
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
-    before = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
-    worn = [0.0]
-    for M, volume in zip(history["upscaling"], history["worn_volume_per_cycle"]):
-        worn.append(worn[-1] + M * volume)
-    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary,
-            "failure": failure}
+    before, worn = before_each_passover(history)
+    tool = read_csv(sorted(glob.glob(os.path.join(folder, "tool-*.csv")))[-1])
+    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": run["summary"],
+            "failure": run["error"]}
 
 
 def main():
@@ -110,7 +97,7 @@ def main():
             r = completed.get((direction, law))
             if r is None:
                 continue
-            ax.plot(r["worn"][:-1], r["history"]["m"], "o-" if law == "dissipation" else "s--", label=law)
+            ax.plot(r["worn"], r["history"]["m"], "o-" if law == "dissipation" else "s--", label=law)
         ax.set_xlabel("total worn volume of the tool before the passover (mm^3)")
         ax.set_ylabel("m_bar")
         ax.set_title(direction)
@@ -156,7 +143,7 @@ def main():
                 continue
             f.write(f"| {direction} | {law} | {h['m'][0]:.4f} | {h['m'][-1]:.4f} | {h['mu_x'][0]:.4f} | "
                     f"{h['mu_x'][-1]:.4f} | {h['cycles'][-1]:.0f} | {1e6 * h['max_wear_depth'][-1]:.2f} | "
-                    f"{r['worn'][-1]:.3e} | {len(h['m'])} | {int(sum(h['newton']))} | "
+                    f"{r['summary']['worn_volume']:.3e} | {len(h['m'])} | {int(sum(h['newton']))} | "
                     f"{r['summary']['wall_time']:.0f} | {r['failure'] or 'no'} |\n")
         if ("flat", "dissipation") in completed:
             flat = completed[("flat", "dissipation")]["history"]["max_wear_depth"][-1]

@@ -24,16 +24,22 @@ def read_csv(path):
     return {k: [float(r[k]) for r in rows] for k in rows[0]} if rows else {}
 
 
+def before_each_passover(history):
+    """The cycles and the tool's total worn volume before each passover of
+    @p history (read_csv of wear_history.csv). A passover measures the
+    friction of the tool it ran on, before its wear was upscaled onto it
+    ("cycles" counts them after); figure 3.17 draws the friction against the
+    worn volume, the upscaled volumes of the passovers before."""
+    cycles = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
+    worn = [0.0]
+    for M, volume in zip(history["upscaling"][:-1], history["worn_volume_per_cycle"][:-1]):
+        worn.append(worn[-1] + M * volume)
+    return cycles, worn
+
+
 def main(folder):
     history = read_csv(os.path.join(folder, "wear_history.csv"))
-    # A passover measures the friction of the tool it ran on, before its
-    # wear was upscaled onto it; "cycles" counts them after.
-    before = [c - m for c, m in zip(history["cycles"], history["upscaling"])]
-    # The tool's total worn volume before each passover (figure 3.17 draws
-    # the friction against it): the upscaled volumes of the passovers before.
-    worn = [0.0]
-    for M, volume in zip(history["upscaling"], history["worn_volume_per_cycle"]):
-        worn.append(worn[-1] + M * volume)
+    before, worn = before_each_passover(history)
     fig, (a, c, b) = plt.subplots(1, 3, figsize=(15, 4))
     a.plot(before, history["mu_x"], "o-", label="mu_x")
     a.plot(before, history["mu_res"], "s--", label="mu_res")
@@ -41,8 +47,8 @@ def main(folder):
     a.set_xlabel("cycles before the passover")
     a.set_ylabel("effective friction")
     a.legend()
-    c.plot(worn[:-1], history["mu_x"], "o-", label="mu_x")
-    c.plot(worn[:-1], history["m"], "^:", label="m")
+    c.plot(worn, history["mu_x"], "o-", label="mu_x")
+    c.plot(worn, history["m"], "^:", label="m")
     c.set_xlabel("worn volume of the tool before the passover\n(mm^3; in 2d mm^2 per mm of width)")
     c.set_ylabel("effective friction")
     c.legend()
