@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command (a) of README: install what is missing, build, run the main job
 # (both rubber-block benchmarks of thesis section 4.1.3, the elastoplastic Cook's membrane of
-# section 4.5.1, the asperity shearing of section 4.5.2 shortened to its first 400 ms, and the wear runover of section 3.4.1 on the flat tool and, shortened to its first
+# section 4.5.1, the asperity shearing of section 4.5.2, and the wear runover of section 3.4.1 on the flat tool and, shortened to its first
 # passover, on the 0 deg sinusoid), the deposition of chapter 5 (the one-element example of
 # figure 5.2, and the elliptical stream of section 5.3.4 shortened to its impact) and plot the
 # results.
@@ -19,9 +19,8 @@ for scene in highly_constrained_block moderately_constrained_block cooks_membran
   fi
   /usr/bin/python3 contrib/plotting/plot_history.py "output/$scene"
 done
-echo "=== asperity_shearing (to t = 400 ms of 1250 ms: contact closure and plastic shearing) ==="
-./build/bin/asperity_shearing parameter_files/asperity_shearing/asperity_shearing.prm --output output/asperity_shearing \
-  --set "time/end time=400" --set "asperity pair/top displacement=1.6"
+echo "=== asperity_shearing (contact closure, shear band, crack, separation of the chip, self-contact; about 2 minutes) ==="
+./build/bin/asperity_shearing parameter_files/asperity_shearing/asperity_shearing.prm --output output/asperity_shearing
 /usr/bin/python3 contrib/plotting/plot_history.py output/asperity_shearing
 for scene in flat_tool_2d sinusoid_0deg_2d; do
   echo "=== wear_runover $scene ==="

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """The whole asperity-shearing scene (thesis 4.5.2, asperity_shearing.prm):
 wall time, steps, the share of each part of a step (contact meshing among
-them) and the events, for the scene's material-separation breakpoints (onset
-0.4, failure 0.9) and, side by side in the same invocation, for those of
-figure 4.20 (1.5, 3), with which the run does not crack. Writes
-doc/benchmarks/asperity_shearing.md and asperity_shearing_history.png (the
-reaction against the displacement, figure 4.28).
+them) and the events, side by side in the same invocation: the scene as
+shipped (material-separation breakpoints onset 0.3, failure 0.6), the same
+at l_seed = 0.35 mm (about 4000 elements, the thesis' count), and the
+breakpoints of figure 4.20 (1.5, 3), with which the run does not crack.
+Writes doc/benchmarks/asperity_shearing.md and asperity_shearing_history.png
+(the reaction against the displacement, figure 4.28, of the first two).
 
 Usage: asperity_shearing_run.py [--binary build/bin/asperity_shearing]
 Build in Release first (contrib/build.sh); one core per run."""
@@ -18,11 +19,14 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
-VARIANTS = [("scene: onset 0.4, failure 0.9", []),
+VARIANTS = [("scene: onset 0.3, failure 0.6", []),
+            ("scene at l_seed = 0.35 mm",
+             ["--set", "asperity pair/seed size=0.35", "--set", "point adaptivity/l_seed=0.35"]),
             ("figure 4.20: onset 1.5, failure 3",
              ["--set", "remeshing/material separation/onset strain=1.5",
               "--set", "remeshing/material separation/failure strain=3"])]
 SECTIONS = ["remeshing", "contact_mesh", "transfer", "assembly", "solve", "output"]
+EVENTS = ["contact_closure", "crack_initiation", "separation", "self_contact"]
 
 
 def run(binary, extra, folder):
@@ -42,36 +46,37 @@ def main():
     binary = parser.parse_args().binary
     tmp = tempfile.mkdtemp()
     velocity = 4e-3
-    rows, first = [], None
+    rows, folders, elements = [], [], []
     for k, (label, extra) in enumerate(VARIANTS):
         folder = os.path.join(tmp, str(k))
         summary = run(binary, extra, folder)
-        first = first or folder
+        folders.append(folder)
+        with open(os.path.join(folder, "history.csv")) as f:
+            elements.append(f.readlines()[1].split(",")[7])
         wall = summary["wall_time_seconds"]
         total = wall["time_loop"]
         shares = " | ".join(f"{100 * wall[s] / total:.1f} %" for s in SECTIONS)
         events = []
-        for name in ["contact_closure", "crack_initiation", "separation"]:
+        for name in EVENTS:
             e = summary["events"][name]
             events.append("-" if e is None else f"{e['time']:g} ms (u = {velocity * e['time']:.2f} mm)")
-        rows.append(f"| {label} | {summary['final_time']:g} | {summary['stop_reason']} | "
+        rows.append(f"| {label} | {elements[-1]} | {summary['final_time']:g} | {summary['stop_reason']} | "
                     f"{summary['steps']} | {summary['rollbacks']} | {total:.0f} s | {shares} | "
                     + " | ".join(events) + " |\n")
-    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "contrib/plotting/plot_history.py"), first],
-                   check=True, stdout=subprocess.DEVNULL)
-    shutil.copy(os.path.join(first, "history.png"),
+    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "contrib/plotting/plot_history.py")]
+                   + folders[:2], check=True, stdout=subprocess.DEVNULL)
+    shutil.copy(os.path.join(folders[0], "history.png"),
                 os.path.join(ROOT, "doc/benchmarks/asperity_shearing_history.png"))
     with open(os.path.join(ROOT, "doc/benchmarks/asperity_shearing.md"), "w") as out:
         out.write("# The asperity-shearing scene, whole run\n\n"
                   "`contrib/benchmarks/asperity_shearing_run.py`: `asperity_shearing.prm` (P1P1, "
-                  "1830 initial elements, 1250 ms at 4e-3 mm/ms), Release, one core per run, both "
-                  "rows in one invocation. Shares are of the time loop; contact meshing is a part "
-                  "of remeshing.\n\n"
-                  "| material separation | end (ms) | stop | steps | rollbacks | wall | "
-                  + " | ".join(SECTIONS) + " | contact closure | crack initiation | separation |\n"
-                  "|" + "---|" * (9 + len(SECTIONS)) + "\n")
+                  "1250 ms at 4e-3 mm/ms), Release, one core per run, all rows in one invocation. "
+                  "Shares are of the time loop; contact meshing is a part of remeshing.\n\n"
+                  "| run | initial elements | end (ms) | stop | steps | rollbacks | wall | "
+                  + " | ".join(SECTIONS) + " | " + " | ".join(e.replace("_", " ") for e in EVENTS)
+                  + " |\n|" + "---|" * (7 + len(SECTIONS) + len(EVENTS)) + "\n")
         out.writelines(rows)
-        out.write("\n![reaction of the first row](asperity_shearing_history.png)\n")
+        out.write("\n![reaction of the first two rows](asperity_shearing_history.png)\n")
     print("wrote doc/benchmarks/asperity_shearing.md")
 
 

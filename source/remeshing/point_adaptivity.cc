@@ -70,37 +70,37 @@ namespace surfin
       }
 
 
-      // "min, max" with numbers or +-inf; throws an InputError for text
-      // that is no number and for an empty range.
-      std::array<double, 2>
-      get_range(dealii::ParameterHandler &prm, const std::string &name)
-      {
-        const std::vector<std::string> parts =
-          dealii::Utilities::split_string_list(prm.get(name));
-        require_parameter(parts.size() == 2,
-                          name,
-                          "= " + prm.get(name) +
-                            ": must be two bounds 'min, max'");
-        std::array<double, 2> range;
-        for (unsigned int i = 0; i < 2; ++i)
-          {
-            const char *begin = parts[i].c_str();
-            char       *end   = nullptr;
-            range[i]          = std::strtod(begin, &end);
-            require_parameter(end != begin && *end == '\0' &&
-                                !std::isnan(range[i]),
-                              name,
-                              "= " + prm.get(name) + ": '" + parts[i] +
-                                "' is not a number (use inf or -inf for "
-                                "no bound)");
-          }
-        require_parameter(range[0] < range[1],
-                          name,
-                          "= " + prm.get(name) +
-                            ": the region is empty (min must be < max)");
-        return range;
-      }
     } // namespace
+
+
+    std::array<double, 2>
+    get_range(dealii::ParameterHandler &prm, const std::string &name)
+    {
+      const std::vector<std::string> parts =
+        dealii::Utilities::split_string_list(prm.get(name));
+      require_parameter(parts.size() == 2,
+                        name,
+                        "= " + prm.get(name) +
+                          ": must be two bounds 'min, max'");
+      std::array<double, 2> range;
+      for (unsigned int i = 0; i < 2; ++i)
+        {
+          const char *begin = parts[i].c_str();
+          char       *end   = nullptr;
+          range[i]          = std::strtod(begin, &end);
+          require_parameter(end != begin && *end == '\0' &&
+                              !std::isnan(range[i]),
+                            name,
+                            "= " + prm.get(name) + ": '" + parts[i] +
+                              "' is not a number (use inf or -inf for "
+                              "no bound)");
+        }
+      require_parameter(range[0] < range[1],
+                        name,
+                        "= " + prm.get(name) +
+                          ": the region is empty (min must be < max)");
+      return range;
+    }
 
 
     void

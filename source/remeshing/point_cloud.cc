@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -369,8 +371,8 @@ namespace surfin
         }
       return d_avg;
     }
-    unsigned int
-    n_connected_parts(const Mesh &mesh, const unsigned int min_cells)
+    std::vector<unsigned int>
+    connected_part_of_cells(const Mesh &mesh)
     {
       unsigned int n_points = 0;
       for (const auto &cell : mesh.cells)
@@ -388,14 +390,51 @@ namespace surfin
       for (const auto &cell : mesh.cells)
         for (unsigned int k = 1; k < 3; ++k)
           root[find(cell[k])] = find(cell[0]);
-      std::vector<unsigned int> cells_of_root(n_points, 0);
-      for (const auto &cell : mesh.cells)
-        ++cells_of_root[find(cell[0])];
-      return std::count_if(cells_of_root.begin(),
-                           cells_of_root.end(),
-                           [&](const unsigned int n) {
-                             return n > 0 && n >= min_cells;
+      std::vector<unsigned int> part(mesh.cells.size());
+      for (std::size_t c = 0; c < mesh.cells.size(); ++c)
+        part[c] = find(mesh.cells[c][0]);
+      return part;
+    }
+
+
+    unsigned int
+    n_connected_parts(const Mesh &mesh, const unsigned int min_cells)
+    {
+      std::map<unsigned int, unsigned int> cells_of_part;
+      for (const unsigned int part : connected_part_of_cells(mesh))
+        ++cells_of_part[part];
+      return std::count_if(cells_of_part.begin(),
+                           cells_of_part.end(),
+                           [&](const auto &part) {
+                             return part.second >= min_cells;
                            });
+    }
+
+
+    unsigned int
+    remove_parts_outside(const std::vector<Point2>   &X,
+                         const std::array<double, 2> &x_range,
+                         const std::array<double, 2> &y_range,
+                         Mesh                        &mesh)
+    {
+      const std::vector<unsigned int> part = connected_part_of_cells(mesh);
+      std::set<unsigned int>          inside;
+      for (std::size_t c = 0; c < mesh.cells.size(); ++c)
+        for (const unsigned int p : mesh.cells[c])
+          if (X[p][0] >= x_range[0] && X[p][0] <= x_range[1] &&
+              X[p][1] >= y_range[0] && X[p][1] <= y_range[1])
+            inside.insert(part[c]);
+      std::vector<std::array<unsigned int, 3>> kept;
+      for (std::size_t c = 0; c < mesh.cells.size(); ++c)
+        if (inside.count(part[c]) > 0)
+          kept.push_back(mesh.cells[c]);
+      const unsigned int n_removed = mesh.cells.size() - kept.size();
+      if (n_removed > 0)
+        {
+          mesh.cells = std::move(kept);
+          extract_boundary(mesh);
+        }
+      return n_removed;
     }
   } // namespace remeshing
 } // namespace surfin

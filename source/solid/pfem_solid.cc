@@ -1395,6 +1395,11 @@ namespace surfin
                 if (parameters.boundary_refinement)
                   remeshing::remove_cells_outside_previous_boundary(
                     cdt_placements, constrained_edges, mesh);
+                statistics.n_left_cells =
+                  remeshing::remove_parts_outside(cloud.X,
+                                                  parameters.cut_out_x_range,
+                                                  parameters.cut_out_y_range,
+                                                  mesh);
               }
             catch (const std::exception &error)
               {
@@ -1531,12 +1536,18 @@ namespace surfin
 
       std::ofstream elements = file("elements");
       elements << std::setprecision(10)
-               << "x,y,pressure,normal_gap,tangential_gap,status,base_body\n";
+               << "x,y,pressure,normal_gap,tangential_gap,status,base_body,"
+                  "opposite_body\n";
       // The same per element, as triangles in the current placement for
       // ParaView (contact-NNNNN.vtu, series contact.pvd): one patch per
-      // element, its values constant over it.
-      const std::vector<std::string> names = {
-        "pressure", "normal_gap", "tangential_gap", "status", "base_body"};
+      // element, its values constant over it. An element whose base body is
+      // its opposite body is a self-contact element (4.3.5).
+      const std::vector<std::string>                names = {"pressure",
+                                                             "normal_gap",
+                                                             "tangential_gap",
+                                                             "status",
+                                                             "base_body",
+                                                             "opposite_body"};
       std::vector<dealii::DataOutBase::Patch<2, 2>> patches;
       for (unsigned int k = 0; k < contact->n_elements(); ++k)
         {
@@ -1544,16 +1555,18 @@ namespace surfin
           const auto  middle = position(nodes[0]) +
                               0.5 * (position(nodes[1]) - position(nodes[0]));
           const auto                 &q      = contact->quantities(k);
-          const std::array<double, 5> values = {
+          const std::array<double, 6> values = {
             {-q.normal_multiplier,
              q.normal_gap,
              q.tangential_gap,
              static_cast<double>(contact->status(k)),
-             static_cast<double>(cloud.group[nodes[0]])}};
+             static_cast<double>(cloud.group[nodes[0]]),
+             static_cast<double>(cloud.group[nodes[2]])}};
           elements << middle[0] << ',' << middle[1] << ',' << values[0] << ','
                    << values[1] << ',' << values[2] << ','
                    << static_cast<int>(contact->status(k)) << ','
-                   << cloud.group[nodes[0]] << '\n';
+                   << cloud.group[nodes[0]] << ',' << cloud.group[nodes[2]]
+                   << '\n';
 
           dealii::DataOutBase::Patch<2, 2> patch;
           patch.reference_cell = dealii::ReferenceCells::Triangle;

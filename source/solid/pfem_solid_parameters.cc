@@ -209,6 +209,19 @@ namespace surfin
         "the previous boundary there are none but at rough corners "
         "(figure 4.19a), where it removes material; with region = convex "
         "hull it removes the triangles across concave parts and gaps.");
+      prm.declare_entry(
+        "cut-out x range",
+        "-inf, inf",
+        Patterns::List(Patterns::Anything(), 2, 2),
+        "Bounds 'min, max' in x of the region the scene models (inf or "
+        "-inf for no bound). A connected part of a body with no point in "
+        "the box of this range and the y range has left it, e.g. a chip "
+        "that has left a periodic cut-out (which would enter the next "
+        "period, not modelled), and is removed with its points.");
+      prm.declare_entry("cut-out y range",
+                        "-inf, inf",
+                        Patterns::List(Patterns::Anything(), 2, 2),
+                        "Bounds 'min, max' in y of that region.");
       prm.enter_subsection("material separation");
       remeshing::MaterialSeparationParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -362,6 +375,8 @@ namespace surfin
                                 ? remeshing::MeshRegion::convex_hull
                                 : remeshing::MeshRegion::inside_constraints;
         boundary_refinement = prm.get_bool("boundary refinement");
+        cut_out_x_range     = remeshing::get_range(prm, "cut-out x range");
+        cut_out_y_range     = remeshing::get_range(prm, "cut-out y range");
         in_subsection(prm, "material separation", [&]() {
           material_separation.parse_parameters(prm);
         });

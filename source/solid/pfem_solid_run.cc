@@ -137,9 +137,22 @@ namespace surfin
           try
             {
               const unsigned int iterations = solve_step(target, dt);
+              // Active contact elements whose base side and opposite node
+              // belong to one body (self-contact, 4.3.5).
+              unsigned int n_active_self_contact = 0;
               if (contact)
                 {
                   contact_statistics = contact->statistics();
+                  const auto &group  = state->cloud.group;
+                  for (unsigned int k = 0; k < contact->n_elements(); ++k)
+                    {
+                      const auto &nodes =
+                        contact->contact_mesh().cells[k].nodes;
+                      if (contact->status(k) !=
+                            contact::ContactStatus::inactive &&
+                          group[nodes[0]] == group[nodes[2]])
+                        ++n_active_self_contact;
+                    }
                   // Before the contact mesh of the next step replaces this
                   // one's.
                   if (std::abs(target - state->next_output_time) <= eps)
@@ -152,6 +165,10 @@ namespace surfin
               const RemeshStatistics remeshed =
                 moves_mesh() ? remesh() : RemeshStatistics();
               const unsigned int n_changed = remeshed.n_changed_cells;
+              if (remeshed.n_left_cells > 0)
+                std::cout << "a part of " << remeshed.n_left_cells
+                          << " cells has left the cut-out at t = " << target
+                          << " and is removed" << std::endl;
 
               State &s = *state;
               s.time   = target;
@@ -169,14 +186,16 @@ namespace surfin
                       return contact && contact_statistics.n_active > 0;
                     case 1:
                       return remeshed.n_separated_cells > 0;
-                    default:
+                    case 2:
                       // A part of at least 1 % of the cells: a few cells
                       // cut off at a crack are no separated chip.
                       return remeshing::n_connected_parts(
                                s.mesh, s.mesh.cells.size() / 100 + 1) > bodies;
+                    default:
+                      return n_active_self_contact > 0;
                   }
               };
-              for (unsigned int e = 0; e < 3; ++e)
+              for (unsigned int e = 0; e < RunSummary::event_names.size(); ++e)
                 if (s.event_steps[e] == 0 && happened(e))
                   {
                     s.event_steps[e] = s.step;
@@ -354,7 +373,7 @@ namespace surfin
           << ", \"output\": " << time_of("output")
           << ", \"contact_mesh\": " << time_of("contact mesh") << "}";
       out << ",\n  \"events\": {";
-      for (unsigned int e = 0; e < 3; ++e)
+      for (unsigned int e = 0; e < RunSummary::event_names.size(); ++e)
         {
           out << (e > 0 ? ", " : "") << '"' << RunSummary::event_names[e]
               << "\": ";

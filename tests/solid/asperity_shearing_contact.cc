@@ -24,8 +24,8 @@
 namespace
 {
   // The scene's profiles (asperity_shearing.prm).
-  constexpr double period = 20, h_s = 5, A = 2.5, w = 10, x_lower = 12.5,
-                   x_upper = 8.5, interference = 1.25, velocity = 4e-3;
+  constexpr double period = 20, h_s = 5, A = 5, w = 10, x_lower = 12.5,
+                   x_upper = 8.6, interference = 2.5, velocity = 4e-3;
 
   double
   bump(const double s)

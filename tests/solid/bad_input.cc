@@ -82,6 +82,10 @@ main()
             "region.prm",
             base + "subsection point adaptivity\n"
                    "  set region y range = 3, 3\nend\n");
+  case_with("cut-out bounds that are no numbers",
+            "cut_out.prm",
+            base + "subsection remeshing\n"
+                   "  set cut-out x range = 0, 20 mm\nend\n");
   case_with("point adaptivity without remeshing",
             "adaptivity_fem.prm",
             base + "subsection discretisation\n  set method = FEM\nend\n"

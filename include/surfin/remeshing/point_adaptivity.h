@@ -6,12 +6,19 @@
 
 #include <array>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace surfin
 {
   namespace remeshing
   {
+    /// The parameter @p name of the form "min, max" (numbers, or inf and
+    /// -inf for no bound) as the box bounds {min, max}; throws an
+    /// InputError for text that is no number and for an empty range.
+    std::array<double, 2>
+    get_range(dealii::ParameterHandler &prm, const std::string &name);
+
     /**
      * PFEM point insertion and removal, thesis section 2.4.3 (Algorithm 1,
      * (2.61)-(2.63)) with the extensions of section 4.3.1: the data checks

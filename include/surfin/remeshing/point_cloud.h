@@ -143,6 +143,24 @@ namespace surfin
     unsigned int
     n_connected_parts(const Mesh &mesh, const unsigned int min_cells = 1);
 
+    /// For each cell of @p mesh a label of its connected part (cells joined
+    /// by a common point): cells of one part have the same label.
+    std::vector<unsigned int>
+    connected_part_of_cells(const Mesh &mesh);
+
+    /**
+     * Removes the connected parts of @p mesh none of whose points lies in
+     * the box @p x_range x @p y_range (infinite bounds allowed): material
+     * that has left the modelled region, such as a chip that has left a
+     * periodic cut-out. Re-extracts the boundary if it removed cells, and
+     * returns how many it removed. The points stay in the cloud (unused).
+     */
+    unsigned int
+    remove_parts_outside(const std::vector<Point2>   &X,
+                         const std::array<double, 2> &x_range,
+                         const std::array<double, 2> &y_range,
+                         Mesh                        &mesh);
+
     /// Circumradius of the triangle (a, b, c); infinite if it is degenerate.
     double
     circumradius(const Point2 &a, const Point2 &b, const Point2 &c);

@@ -71,7 +71,12 @@ namespace surfin
       remeshing::MeshRegion mesh_region =
         remeshing::MeshRegion::inside_constraints;
       /// Boundary refinement (4.3.2, Algorithm 2) after the alpha shape.
-      bool                                    boundary_refinement = true;
+      bool boundary_refinement = true;
+      /// The box the scene models: parts of bodies outside it are removed.
+      std::array<double, 2> cut_out_x_range = {
+        {-std::numeric_limits<double>::infinity(),
+         std::numeric_limits<double>::infinity()}};
+      std::array<double, 2>                   cut_out_y_range = cut_out_x_range;
       remeshing::MaterialSeparationParameters material_separation;
       remeshing::PointAdaptivityParameters    point_adaptivity;
       transfer::TransferParameters            transfer;
@@ -119,12 +124,15 @@ namespace surfin
       /// The events of the run, in the order of event_names: the first
       /// step with an active contact element (contact closure), with a cell
       /// removed by the reduced alpha of the material separation (crack
-      /// initiation), and with more connected parts of at least 1 % of the
-      /// cells than bodies (separation); step 0 where it did not happen.
-      static constexpr std::array<const char *, 3> event_names = {
-        {"contact_closure", "crack_initiation", "separation"}};
-      std::array<unsigned int, 3> event_steps = {{0, 0, 0}};
-      std::array<double, 3>       event_times = {{0.0, 0.0, 0.0}};
+      /// initiation), with more connected parts of at least 1 % of the
+      /// cells than bodies (separation), and with an active contact element
+      /// between two points of one body (self-contact, 4.3.5: the faces of a
+      /// crack or a separated chip touching its base); step 0 where it did
+      /// not happen.
+      static constexpr std::array<const char *, 4> event_names = {
+        {"contact_closure", "crack_initiation", "separation", "self_contact"}};
+      std::array<unsigned int, 4> event_steps = {{0, 0, 0, 0}};
+      std::array<double, 4>       event_times = {{0.0, 0.0, 0.0, 0.0}};
       /// Steps and wall time of the time loop of this invocation.
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
@@ -179,10 +187,11 @@ namespace surfin
         double       reaction_force   = 0.0;
         double       reaction_force_x = 0.0;
         double       monitor_uy       = 0.0;
-        /// Step and time of the first contact closure, crack initiation and
-        /// separation (step 0: not yet), see RunSummary::events.
-        std::array<unsigned int, 3> event_steps = {{0, 0, 0}};
-        std::array<double, 3>       event_times = {{0.0, 0.0, 0.0}};
+        /// Step and time of the first contact closure, crack initiation,
+        /// separation and self-contact (step 0: not yet), see
+        /// RunSummary::event_names.
+        std::array<unsigned int, 4> event_steps = {{0, 0, 0, 0}};
+        std::array<double, 4>       event_times = {{0.0, 0.0, 0.0, 0.0}};
 
         remeshing::PointCloud          cloud;
         remeshing::Mesh                mesh;
@@ -399,6 +408,8 @@ namespace surfin
         /// Cells that the plain alpha test keeps and the reduced alpha of
         /// the material separation removes (4.3.3).
         unsigned int n_separated_cells = 0;
+        /// Cells of parts that have left the cut-out and were removed.
+        unsigned int n_left_cells = 0;
       };
       RemeshStatistics
       remesh();
