@@ -19,10 +19,11 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
-VARIANTS = [("scene: onset 0.3, failure 0.6", []),
-            ("scene at l_seed = 0.35 mm",
+# (label, folder, the legend of history.png, overrides)
+VARIANTS = [("scene: onset 0.3, failure 0.6", "l_seed 0.5 mm", []),
+            ("scene at l_seed = 0.35 mm", "l_seed 0.35 mm",
              ["--set", "asperity pair/seed size=0.35", "--set", "point adaptivity/l_seed=0.35"]),
-            ("figure 4.20: onset 1.5, failure 3",
+            ("figure 4.20: onset 1.5, failure 3", "figure 4.20 breakpoints",
              ["--set", "remeshing/material separation/onset strain=1.5",
               "--set", "remeshing/material separation/failure strain=3"])]
 SECTIONS = ["remeshing", "contact_mesh", "transfer", "assembly", "solve", "output"]
@@ -47,8 +48,8 @@ def main():
     tmp = tempfile.mkdtemp()
     velocity = 4e-3
     rows, folders, elements = [], [], []
-    for k, (label, extra) in enumerate(VARIANTS):
-        folder = os.path.join(tmp, str(k))
+    for label, name, extra in VARIANTS:
+        folder = os.path.join(tmp, name)
         summary = run(binary, extra, folder)
         folders.append(folder)
         with open(os.path.join(folder, "history.csv")) as f:
