@@ -7,6 +7,15 @@ namespace surfin
 {
   namespace solid
   {
+    namespace
+    {
+      // Switching tolerance of the indicators over the base length: far
+      // below the gaps of a contact (about alpha_stab L p / E), far above
+      // round-off.
+      constexpr double switching_tolerance = 1e-8;
+    } // namespace
+
+
     void
     ContactParameters::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -37,6 +46,18 @@ namespace surfin
                         "switch forever (with 10, the whole roller of "
                         "hertz_cylinder.prm and frictional loads cycled "
                         "until the time step collapsed).");
+      prm.declare_entry(
+        "active set releases",
+        "2",
+        dealii::Patterns::Integer(0),
+        "A step whose Newton iteration converged on a frozen active set "
+        "that its converged state contradicts (an active element in "
+        "tension, an open one that penetrates, stick beyond the slip limit "
+        "or slip inside it) releases the set and iterates on, this many "
+        "times; after that such a step fails and is retried with a smaller "
+        "dt. 0 accepts the contradicted set (up to -135 MPa of tension at "
+        "the contact edge in the asperity scene, against 175 MPa of "
+        "pressure).");
       prm.enter_subsection("contact mesh");
       remeshing::ContactMeshParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -52,6 +73,7 @@ namespace surfin
         alpha_stab              = prm.get_double("alpha stab");
         friction_coefficient    = prm.get_double("friction coefficient");
         freeze_active_set_after = prm.get_integer("freeze active set after");
+        active_set_releases     = prm.get_integer("active set releases");
         require_parameter(alpha_stab > 0.0,
                           "alpha stab",
                           "must be positive (tau = alpha_stab L / E_min)");
@@ -181,6 +203,30 @@ namespace surfin
     }
 
 
+    unsigned int
+    ContactFamily::n_contradicted_statuses() const
+    {
+      // Contradictions within 1 % of the largest effective normal gap of
+      // the active elements (2 tau times their largest pressure) are
+      // accepted: they are the contact edge's own round-off-sized switching.
+      double largest = 0.0;
+      for (unsigned int k = 0; k < elements.size(); ++k)
+        if (statuses[k] != contact::ContactStatus::inactive)
+          largest = std::max(largest,
+                             std::abs(last_quantities[k].effective_normal_gap));
+      unsigned int n = 0;
+      for (unsigned int k = 0; k < elements.size(); ++k)
+        if (contact::ContactDomainElement::indicated_status(
+              last_quantities[k],
+              parameters.friction_coefficient,
+              statuses[k],
+              std::max(switching_tolerance * elements[k].base_length(),
+                       0.01 * largest)) != statuses[k])
+          ++n;
+      return n;
+    }
+
+
     void
     ContactFamily::assemble(const unsigned int           k,
                             const ElementKernel         &kernel,
@@ -234,13 +280,11 @@ namespace surfin
       last_quantities[k]  = element.evaluate(du_abc, sigma);
       if (!frozen)
         {
-          // Switching tolerance: far below the gaps of a contact (about
-          // alpha_stab L p / E), far above round-off.
           const auto status = contact::ContactDomainElement::indicated_status(
             last_quantities[k],
             parameters.friction_coefficient,
             statuses[k],
-            1e-8 * element.base_length());
+            switching_tolerance * element.base_length());
           const double direction =
             last_quantities[k].tangential_multiplier < 0.0 ? -1.0 : 1.0;
           changed = changed || status != statuses[k] ||

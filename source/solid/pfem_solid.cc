@@ -874,6 +874,10 @@ namespace surfin
           if (dof_is_displacement[i])
             state->solution[i] =
               state->old_solution[i] + dt * state->velocity[i];
+      // The iteration at which the contact statuses freeze (later after a
+      // release of a contradicted set), and the releases so far.
+      unsigned int freeze_at  = parameters.contact.freeze_active_set_after;
+      unsigned int n_releases = 0;
       for (unsigned int iteration = 0;
            iteration <= parameters.max_newton_iterations;
            ++iteration)
@@ -895,8 +899,7 @@ namespace surfin
           // Where the last correction inverts an element (typical right
           // after a remesh changed the connectivity), step back half of it,
           // up to 6 times.
-          if (contact &&
-              iteration == parameters.contact.freeze_active_set_after)
+          if (contact && iteration == freeze_at)
             contact->freeze_active_set();
           // Once the contact statuses are frozen the step's problem is
           // smooth, but a large step can start outside Newton's region of
@@ -905,7 +908,7 @@ namespace surfin
           // with a frozen set). There the correction is halved, up to 4
           // times, while the residual grows.
           const bool backtrack =
-            contact && iteration > parameters.contact.freeze_active_set_after;
+            contact && contact->active_set_frozen() && iteration > freeze_at;
           std::array<double, 2> norms;
           double                dirichlet_gap = 0;
           for (unsigned int cut = 0, halving = 0;;)
@@ -999,7 +1002,35 @@ namespace surfin
                   small = correction <= 1e-8 * increment;
                 }
               if (converged || (iteration > 1 && stagnated && small))
-                return iteration;
+                {
+                  // A frozen set that the converged state contradicts (an
+                  // element at the contact edge left active in tension) is
+                  // released and the iteration goes on from here.
+                  const unsigned int n_contradicted =
+                    contact && contact->active_set_frozen()
+                      ? contact->n_contradicted_statuses()
+                      : 0;
+                  if (n_contradicted == 0)
+                    return iteration;
+                  if (n_releases == parameters.contact.active_set_releases)
+                    {
+                      if (parameters.contact.active_set_releases == 0)
+                        return iteration;
+                      throw StepFailure(
+                        "the converged state contradicts the frozen contact "
+                        "statuses of " +
+                        std::to_string(n_contradicted) + " elements");
+                    }
+                  ++n_releases;
+                  contact->release_active_set();
+                  freeze_at =
+                    iteration + 1 + parameters.contact.freeze_active_set_after;
+                  if (parameters.verbose_newton)
+                    std::cout << "    " << n_contradicted
+                              << " contact statuses contradicted: the set is "
+                                 "released"
+                              << std::endl;
+                }
             }
           if (norms[0] > 1e8 * std::max(reference[0], 1.0))
             throw StepFailure("the Newton iteration diverges");

@@ -12,8 +12,9 @@
 //   |x| < c) and mu (slip) over |x| < 0.9 a, and must be within 5 % of the
 //   formula, the fit's rms below 0.1 mu.
 // With the thesis' alpha_stab = 0.01 instead of the scene's 1 the method
-// fails here (the stick traction alternates from node to node): c is then
-// far from the formula, which the test shows too.
+// fails here, which the test shows too: the stick traction alternates from
+// node to node, the converged states contradict the frozen stick and slip
+// statuses, and the time step collapses in the normal stage.
 #include "solid_test_tools.h"
 
 #include <cmath>
@@ -50,11 +51,22 @@ namespace
   void
   check(const double alpha_stab)
   {
-    const auto summary =
-      test_tools::run_scene("cattaneo_mindlin",
-                            {"contact/alpha stab=" + std::to_string(alpha_stab),
-                             "output/directory=results",
-                             "output/vtu every=0"});
+    surfin::solid::RunSummary summary;
+    try
+      {
+        summary = test_tools::run_scene("cattaneo_mindlin",
+                                        {"contact/alpha stab=" +
+                                           std::to_string(alpha_stab),
+                                         "output/directory=results",
+                                         "output/vtu every=0"});
+      }
+    catch (const std::exception &)
+      {
+        // The time step collapsed: the statuses never settle.
+        std::cout << std::fixed << std::setprecision(2) << "alpha_stab "
+                  << alpha_stab << ": completed no" << std::endl;
+        return;
+      }
     const double P = -summary.final_reaction_force;
     const double Q = summary.final_reaction_force_x;
     const double a = std::sqrt(4 * P * R / (M_PI * E / (2 * (1 - nu * nu))));

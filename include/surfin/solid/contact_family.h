@@ -25,7 +25,10 @@ namespace surfin
       /// Newton iterations after which the active set is kept as it is,
       /// so that an element at the edge of the contact zone cannot switch
       /// forever.
-      unsigned int                     freeze_active_set_after = 10;
+      unsigned int freeze_active_set_after = 10;
+      /// How often a step that converged on a frozen active set which its
+      /// converged state contradicts releases the set and iterates on.
+      unsigned int                     active_set_releases = 2;
       remeshing::ContactMeshParameters mesh;
 
       /// Declares subsection "contact" with subsection "contact mesh".
@@ -108,6 +111,23 @@ namespace surfin
       {
         frozen = true;
       }
+      /// Let the statuses follow the indicators again.
+      void
+      release_active_set()
+      {
+        frozen = false;
+      }
+      bool
+      active_set_frozen() const
+      {
+        return frozen;
+      }
+      /// The elements whose status the indicators (4.46) at the last
+      /// assembly contradict by more than 1 % of the largest effective
+      /// normal gap: an active element in tension, an open one that
+      /// penetrates, stick beyond the slip limit or slip inside it.
+      unsigned int
+      n_contradicted_statuses() const;
       /// Whether a status changed since the last call of this function.
       bool
       active_set_changed();
