@@ -2,9 +2,10 @@
 """TRI6 against P1P1 on the asperity scene (thesis 4.5.2): which element buys
 a given accuracy of the reaction-force curve (figure 4.28) for less.
 
-Each element runs asperity_shearing.prm up to just before crack initiation
-(700 ms, u = 2.8 mm: contact closure, the rise and the plastic plateau; after
-the crack the path depends on round-off-sized details, doc/pfem_solid.md)
+Each element runs asperity_shearing.prm up to before crack initiation
+(360 ms, u = 1.44 mm: contact closure, the rise and the plastic plateau; the
+crack comes at 377-444 ms with these seeds, and after it the path depends on
+round-off-sized details, doc/pfem_solid.md)
 with the seeds 1, 0.7, 0.5 (the scene's) and 0.35 mm (point adaptivity
 l_seed with them). The reference curve is the mean of the two 0.35 mm runs;
 their difference is the reference's own uncertainty, stated with the table.
@@ -34,7 +35,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
 ELEMENTS = ["P1P1", "TRI6"]
 SEEDS = [1.0, 0.7, 0.5, 0.35]
-END_TIME = 700.0
+END_TIME = 360.0
 VELOCITY = 4e-3
 
 

@@ -417,6 +417,12 @@ namespace surfin
                          const std::array<double, 2> &y_range,
                          Mesh                        &mesh)
     {
+      const auto unbounded = [](const std::array<double, 2> &range) {
+        return std::isinf(range[0]) && range[0] < 0 && std::isinf(range[1]) &&
+               range[1] > 0;
+      };
+      if (unbounded(x_range) && unbounded(y_range))
+        return 0;
       const std::vector<unsigned int> part = connected_part_of_cells(mesh);
       std::set<unsigned int>          inside;
       for (std::size_t c = 0; c < mesh.cells.size(); ++c)
