@@ -10,14 +10,19 @@
 //   a = sqrt(4 P R* / (pi E*)), E* = E / (2 (1 - nu^2)); c is fitted to the
 //   nodal ratio q / p = mu [1 - sqrt((c^2 - x^2) / (a^2 - x^2))] (stick,
 //   |x| < c) and mu (slip) over |x| < 0.9 a, and must be within 5 % of the
-//   formula, the fit's rms below 0.1 mu.
+//   formula, the fit's rms below 0.1 mu;
+// - no active contact element ends a step in tension (the converged state
+//   agrees with the frozen contact statuses).
 // With the thesis' alpha_stab = 0.01 instead of the scene's 1 the method
 // fails here, which the test shows too: the stick traction alternates from
 // node to node, the converged states contradict the frozen stick and slip
 // statuses, and the time step collapses in the normal stage.
 #include "solid_test_tools.h"
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace
 {
@@ -47,6 +52,32 @@ namespace
       x -= weighted / total;
     return result;
   }
+
+  // Active contact elements with a negative pressure in the four outputs.
+  unsigned int
+  n_active_in_tension(const std::string &folder)
+  {
+    unsigned int n = 0;
+    for (unsigned int k = 1; k <= 4; ++k)
+      {
+        std::ifstream in(folder + "/contact-elements-0000" + std::to_string(k) +
+                         ".csv");
+        std::string   line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+          {
+            std::replace(line.begin(), line.end(), ',', ' ');
+            std::istringstream row(line);
+            double             x, y, pressure, normal_gap, tangential_gap;
+            int                status;
+            row >> x >> y >> pressure >> normal_gap >> tangential_gap >> status;
+            if (status != 0 && pressure < 0)
+              ++n;
+          }
+      }
+    return n;
+  }
+
 
   void
   check(const double alpha_stab)
@@ -120,7 +151,8 @@ namespace
               << expected << ", fitted within 5 %: "
               << (std::abs(off) <= 0.05 ? "yes" : "no")
               << ", fit rms below 0.1 mu: " << (fit_rms < 0.1 ? "yes" : "no")
-              << std::endl;
+              << "; active elements in tension: "
+              << n_active_in_tension("results") << std::endl;
   }
 } // namespace
 
