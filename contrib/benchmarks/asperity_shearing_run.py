@@ -11,6 +11,7 @@ Writes doc/benchmarks/asperity_shearing.md and asperity_shearing_history.png
 Usage: asperity_shearing_run.py [--binary build/bin/asperity_shearing]
 Build in Release first (contrib/build.sh); one core per run."""
 import argparse
+import csv
 import json
 import os
 import shutil
@@ -53,7 +54,7 @@ def main():
         summary = run(binary, extra, folder)
         folders.append(folder)
         with open(os.path.join(folder, "history.csv")) as f:
-            elements.append(f.readlines()[1].split(",")[7])
+            elements.append(next(csv.DictReader(f))["n_elements"])
         wall = summary["wall_time_seconds"]
         total = wall["time_loop"]
         shares = " | ".join(f"{100 * wall[s] / total:.1f} %" for s in SECTIONS)

@@ -111,6 +111,7 @@ namespace surfin
       base_cells.clear();
       elements.clear();
       std::vector<remeshing::ContactCell> kept;
+      self_contact.clear();
       for (const auto &cell : mesh.cells)
         {
           const auto &corners = bulk.cells[cell.base_cell];
@@ -119,6 +120,7 @@ namespace surfin
           if (std::count(corners.begin(), corners.end(), cell.nodes[2]) > 0)
             continue;
           kept.push_back(cell);
+          self_contact.push_back(body[cell.nodes[0]] == body[cell.nodes[2]]);
           base_cells.push_back(corners);
           elements.emplace_back(
             std::array<dealii::Point<2>, 3>{
@@ -193,6 +195,8 @@ namespace surfin
           {
             const double pressure = -last_quantities[k].normal_multiplier;
             ++result.n_active;
+            if (self_contact[k])
+              ++result.n_active_self_contact;
             result.min_pressure =
               first ? pressure : std::min(result.min_pressure, pressure);
             result.max_pressure =

@@ -137,22 +137,9 @@ namespace surfin
           try
             {
               const unsigned int iterations = solve_step(target, dt);
-              // Active contact elements whose base side and opposite node
-              // belong to one body (self-contact, 4.3.5).
-              unsigned int n_active_self_contact = 0;
               if (contact)
                 {
                   contact_statistics = contact->statistics();
-                  const auto &group  = state->cloud.group;
-                  for (unsigned int k = 0; k < contact->n_elements(); ++k)
-                    {
-                      const auto &nodes =
-                        contact->contact_mesh().cells[k].nodes;
-                      if (contact->status(k) !=
-                            contact::ContactStatus::inactive &&
-                          group[nodes[0]] == group[nodes[2]])
-                        ++n_active_self_contact;
-                    }
                   // Before the contact mesh of the next step replaces this
                   // one's.
                   if (std::abs(target - state->next_output_time) <= eps)
@@ -192,7 +179,8 @@ namespace surfin
                       return remeshing::n_connected_parts(
                                s.mesh, s.mesh.cells.size() / 100 + 1) > bodies;
                     default:
-                      return n_active_self_contact > 0;
+                      return contact &&
+                             contact_statistics.n_active_self_contact > 0;
                   }
               };
               for (unsigned int e = 0; e < RunSummary::event_names.size(); ++e)

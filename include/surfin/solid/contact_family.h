@@ -43,6 +43,9 @@ namespace surfin
     {
       unsigned int n_elements = 0;
       unsigned int n_active   = 0;
+      /// Active elements whose base side and opposite node belong to one
+      /// body (self-contact, 4.3.5).
+      unsigned int n_active_self_contact = 0;
       /// Smallest and largest contact pressure -lambda_N of the active
       /// elements (0 without any).
       double min_pressure = 0.0;
@@ -168,6 +171,8 @@ namespace surfin
       remeshing::ContactMesh                     mesh;
       std::vector<contact::ContactDomainElement> elements;
       std::vector<contact::ContactStatus>        statuses;
+      /// Whether element k joins a body to itself.
+      std::vector<bool> self_contact;
       /// The direction of the sliding traction, +1 or -1, fixed with the
       /// status.
       std::vector<double>                     slip_directions;

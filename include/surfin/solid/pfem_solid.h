@@ -131,8 +131,8 @@ namespace surfin
       /// not happen.
       static constexpr std::array<const char *, 4> event_names = {
         {"contact_closure", "crack_initiation", "separation", "self_contact"}};
-      std::array<unsigned int, 4> event_steps = {{0, 0, 0, 0}};
-      std::array<double, 4>       event_times = {{0.0, 0.0, 0.0, 0.0}};
+      std::array<unsigned int, event_names.size()> event_steps = {};
+      std::array<double, event_names.size()>       event_times = {};
       /// Steps and wall time of the time loop of this invocation.
       unsigned int steps_this_run = 0;
       double       loop_wall_time = 0.0;
@@ -190,8 +190,9 @@ namespace surfin
         /// Step and time of the first contact closure, crack initiation,
         /// separation and self-contact (step 0: not yet), see
         /// RunSummary::event_names.
-        std::array<unsigned int, 4> event_steps = {{0, 0, 0, 0}};
-        std::array<double, 4>       event_times = {{0.0, 0.0, 0.0, 0.0}};
+        std::array<unsigned int, RunSummary::event_names.size()> event_steps =
+          {};
+        std::array<double, RunSummary::event_names.size()> event_times = {};
 
         remeshing::PointCloud          cloud;
         remeshing::Mesh                mesh;
