@@ -65,6 +65,7 @@ namespace surfin
         field(s.cloud.X);
         field(s.cloud.u);
         field(s.cloud.velocity);
+        field(s.cloud.stress_rate);
         field(s.cloud.d_avg);
         field(s.cloud.phi);
         field(s.cloud.temperature);

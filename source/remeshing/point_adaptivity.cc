@@ -729,6 +729,7 @@ namespace surfin
               adapted.X[i]           = cloud.X[old];
               adapted.u[i]           = cloud.u[old];
               adapted.velocity[i]    = cloud.velocity[old];
+              adapted.stress_rate[i] = cloud.stress_rate[old];
               adapted.d_avg[i]       = cloud.d_avg[old];
               adapted.phi[i]         = cloud.phi[old];
               adapted.temperature[i] = cloud.temperature[old];
@@ -738,9 +739,10 @@ namespace surfin
               adapted.group[i]         = cloud.group[old];
               continue;
             }
-          Point2  x;
-          Vector2 u, velocity;
-          double  d_avg = 0., phi = 0., temperature = 0.;
+          Point2                        x;
+          Vector2                       u, velocity;
+          dealii::SymmetricTensor<2, 2> stress_rate;
+          double                        d_avg = 0., phi = 0., temperature = 0.;
           for (unsigned int k = 0; k < p.n_parents; ++k)
             {
               const unsigned int old = p.parent[k];
@@ -748,6 +750,7 @@ namespace surfin
               x += w * cloud.X[old];
               u += w * cloud.u[old];
               velocity += w * cloud.velocity[old];
+              stress_rate += w * cloud.stress_rate[old];
               d_avg += w * cloud.d_avg[old];
               phi += w * cloud.phi[old];
               temperature += w * cloud.temperature[old];
@@ -755,6 +758,7 @@ namespace surfin
           adapted.X[i]                     = x;
           adapted.u[i]                     = u;
           adapted.velocity[i]              = velocity;
+          adapted.stress_rate[i]           = stress_rate;
           adapted.d_avg[i]                 = d_avg;
           adapted.phi[i]                   = phi;
           adapted.temperature[i]           = temperature;

@@ -97,6 +97,7 @@ namespace surfin
       X.resize(n);
       u.resize(n);
       velocity.resize(n);
+      stress_rate.resize(n);
       d_avg.resize(n, 0.);
       // New points are undeformed.
       phi.resize(n, 1.);
@@ -133,6 +134,7 @@ namespace surfin
             X[n_kept]                     = X[i];
             u[n_kept]                     = u[i];
             velocity[n_kept]              = velocity[i];
+            stress_rate[n_kept]           = stress_rate[i];
             d_avg[n_kept]                 = d_avg[i];
             phi[n_kept]                   = phi[i];
             temperature[n_kept]           = temperature[i];

@@ -58,6 +58,21 @@ namespace surfin
         "dt. 0 accepts the contradicted set (up to -135 MPa of tension at "
         "the contact edge in the asperity scene, against 175 MPa of "
         "pressure).");
+      prm.declare_entry(
+        "active set prediction",
+        "gaps and tractions",
+        dealii::Patterns::Selection("gaps and tractions|gaps|none"),
+        "The statuses of each step's first Newton iteration. gaps and "
+        "tractions: from the effective gaps extrapolated over the step "
+        "(4.47), their values at the start of the step on the new contact "
+        "mesh plus their change over the last step, from the points' motion "
+        "and the stress rate they carry (the thesis); gaps: the same "
+        "without the change of the tractions; none: from the effective "
+        "gaps at the start of the step, so that a contact that closes or "
+        "opens during the step is found only by the Newton iterations. "
+        "Measured in doc/pfem_solid.md: the prediction halves to quarters "
+        "the statuses the iterations correct, but does not make the "
+        "asperity scene cheaper.");
       prm.enter_subsection("contact mesh");
       remeshing::ContactMeshParameters::declare_parameters(prm);
       prm.leave_subsection();
@@ -74,6 +89,9 @@ namespace surfin
         friction_coefficient    = prm.get_double("friction coefficient");
         freeze_active_set_after = prm.get_integer("freeze active set after");
         active_set_releases     = prm.get_integer("active set releases");
+        const std::string prediction = prm.get("active set prediction");
+        predict_gaps                 = prediction != "none";
+        predict_tractions            = prediction == "gaps and tractions";
         require_parameter(alpha_stab > 0.0,
                           "alpha stab",
                           "must be positive (tau = alpha_stab L / E_min)");
@@ -132,6 +150,8 @@ namespace surfin
       statuses.assign(elements.size(), contact::ContactStatus::inactive);
       slip_directions.assign(elements.size(), 1.0);
       last_quantities.assign(elements.size(), contact::ContactQuantities());
+      initial_statuses.assign(elements.size(),
+                              contact::ContactStatus::inactive);
       start_step();
       return coupling_triangles() != previous;
     }
@@ -159,8 +179,74 @@ namespace surfin
     void
     ContactFamily::start_step()
     {
-      frozen  = false;
-      changed = false;
+      frozen    = false;
+      changed   = false;
+      predicted = false;
+      first_assembly.assign(elements.size(), true);
+    }
+
+
+    void
+    ContactFamily::predict_statuses(
+      const CellKernel                                 &kernel_of,
+      const CellHistory                                &history_of,
+      const PointValues                                &start,
+      const PointVelocity                              &velocity,
+      const std::vector<dealii::SymmetricTensor<2, 2>> &stress_rate,
+      const double                                      dt)
+    {
+      if (!parameters.predict_gaps)
+        return;
+      const bool tractions = parameters.predict_tractions;
+      for (unsigned int k = 0; k < elements.size(); ++k)
+        {
+          const unsigned int                  base    = mesh.cells[k].base_cell;
+          const auto                         &corners = base_cells[k];
+          std::array<dealii::Point<2>, 3>     X_corners;
+          std::array<dealii::Tensor<1, 2>, 3> du_corners;
+          std::array<double, 3>               phi_corners;
+          dealii::SymmetricTensor<2, 2>       stress_change;
+          for (unsigned int v = 0; v < 3; ++v)
+            {
+              X_corners[v] = X[corners[v]];
+              start(corners[v], du_corners[v], phi_corners[v]);
+              if (tractions)
+                stress_change += (dt / 3.0) * stress_rate[corners[v]];
+            }
+          dealii::SymmetricTensor<2, 2> sigma;
+          kernel_of(base).centre_stress(X_corners,
+                                        history_of(base),
+                                        du_corners,
+                                        phi_corners,
+                                        sigma,
+                                        nullptr);
+
+          const auto                         &nodes = mesh.cells[k].nodes;
+          std::array<dealii::Tensor<1, 2>, 3> du, du_before;
+          for (unsigned int i = 0; i < 3; ++i)
+            {
+              double phi;
+              start(nodes[i], du[i], phi);
+              du_before[i] = du[i] - dt * velocity(nodes[i]);
+            }
+          const auto now = elements[k].evaluate(du, sigma);
+          const auto before =
+            elements[k].evaluate(du_before, sigma - stress_change);
+          contact::ContactQuantities prediction = now;
+          prediction.effective_normal_gap =
+            2.0 * now.effective_normal_gap - before.effective_normal_gap;
+          prediction.effective_tangential_gap =
+            2.0 * now.effective_tangential_gap -
+            before.effective_tangential_gap;
+          statuses[k] = contact::ContactDomainElement::indicated_status(
+            prediction,
+            parameters.friction_coefficient,
+            statuses[k],
+            switching_tolerance * elements[k].base_length());
+          slip_directions[k] =
+            prediction.effective_tangential_gap < 0.0 ? -1.0 : 1.0;
+        }
+      predicted = true;
     }
 
 
@@ -190,6 +276,9 @@ namespace surfin
       ContactStatistics result;
       result.n_elements = elements.size();
       bool first        = true;
+      for (unsigned int k = 0; k < elements.size(); ++k)
+        if (statuses[k] != initial_statuses[k])
+          ++result.n_corrected;
       for (unsigned int k = 0; k < elements.size(); ++k)
         if (statuses[k] != contact::ContactStatus::inactive)
           {
@@ -282,7 +371,9 @@ namespace surfin
         {du[0], du[1], du[2]}};
       const auto &element = elements[k];
       last_quantities[k]  = element.evaluate(du_abc, sigma);
-      if (!frozen)
+      const bool first    = first_assembly[k];
+      first_assembly[k]   = false;
+      if (!frozen && !(first && predicted))
         {
           const auto status = contact::ContactDomainElement::indicated_status(
             last_quantities[k],
@@ -297,6 +388,8 @@ namespace surfin
           statuses[k]        = status;
           slip_directions[k] = direction;
         }
+      if (first)
+        initial_statuses[k] = statuses[k];
 
       std::array<double, 6>      r;
       dealii::FullMatrix<double> K_u, K_sigma;

@@ -772,14 +772,8 @@ namespace surfin
     PFEMSolid::assemble_contact(const bool with_matrix)
     {
       using namespace dealii;
-      const unsigned int n_components = fe->n_components();
-      const bool         mixed        = parameters.element == ElementType::p1p1;
-      const ContactFamily::PointValues values =
-        [&](const unsigned int p, Tensor<1, 2> &du, double &phi) {
-          for (unsigned int c = 0; c < 2; ++c)
-            du[c] = state->solution[point_dofs[p][c]];
-          phi = mixed ? state->solution[point_dofs[p][2]] : 1.0;
-        };
+      const unsigned int            n_components = fe->n_components();
+      const auto                    values = point_values(state->solution);
       std::array<unsigned int, 4>   points;
       Vector<double>                residual;
       FullMatrix<double>            matrix;
@@ -811,6 +805,94 @@ namespace surfin
           else
             constraints.distribute_local_to_global(residual, dofs, system_rhs);
         }
+    }
+
+
+    ContactFamily::PointValues
+    PFEMSolid::point_values(const dealii::Vector<double> &unknowns) const
+    {
+      const bool mixed = parameters.element == ElementType::p1p1;
+      return [this, &unknowns, mixed](const unsigned int    p,
+                                      dealii::Tensor<1, 2> &du,
+                                      double               &phi) {
+        for (unsigned int c = 0; c < 2; ++c)
+          du[c] = unknowns[point_dofs[p][c]];
+        phi = mixed ? unknowns[point_dofs[p][2]] : 1.0;
+      };
+    }
+
+
+    void
+    PFEMSolid::predict_contact_statuses(const double dt)
+    {
+      const unsigned int n_q = quadrature.size();
+      contact->predict_statuses(
+        [this](const unsigned int cell) -> const ElementKernel & {
+          return kernel_of(cell);
+        },
+        [this, n_q](const unsigned int cell) -> const QuadratureHistory & {
+          return state->history[cell * n_q];
+        },
+        point_values(state->old_solution),
+        [this](const unsigned int p) {
+          dealii::Tensor<1, 2> v;
+          for (unsigned int c = 0; c < 2; ++c)
+            v[c] = state->velocity[point_dofs[p][c]];
+          return v;
+        },
+        state->cloud.stress_rate,
+        dt);
+    }
+
+
+    std::vector<dealii::SymmetricTensor<2, 2>>
+    PFEMSolid::nodal_stress_rate(const double dt) const
+    {
+      // The stress of each cell as the contact elements take it from their
+      // base cell (ElementKernel::centre_stress), at the end and the start
+      // of the step.
+      const auto                        &s     = *state;
+      const auto                         end   = point_values(s.solution);
+      const auto                         start = point_values(s.old_solution);
+      const unsigned int                 n_q   = quadrature.size();
+      std::array<std::vector<double>, 3> cell_rates;
+      for (auto &rates : cell_rates)
+        rates.resize(s.mesh.cells.size());
+      for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
+        {
+          std::array<dealii::SymmetricTensor<2, 2>, 2> sigma;
+          for (unsigned int at = 0; at < 2; ++at)
+            {
+              std::array<dealii::Point<2>, 3>     X;
+              std::array<dealii::Tensor<1, 2>, 3> du;
+              std::array<double, 3>               phi;
+              for (unsigned int v = 0; v < 3; ++v)
+                {
+                  const unsigned int p = s.mesh.cells[c][v];
+                  X[v]                 = s.cloud.X[p];
+                  (at == 0 ? start : end)(p, du[v], phi[v]);
+                }
+              kernel_of(c).centre_stress(
+                X, s.history[c * n_q], du, phi, sigma[at], nullptr);
+            }
+          const auto rate  = (sigma[1] - sigma[0]) / dt;
+          cell_rates[0][c] = rate[0][0];
+          cell_rates[1][c] = rate[1][1];
+          cell_rates[2][c] = rate[0][1];
+        }
+      std::array<std::vector<double>, 3> nodal;
+      for (unsigned int i = 0; i < 3; ++i)
+        nodal[i] = remeshing::volume_weighted_nodal_average(s.cloud.X,
+                                                            s.mesh,
+                                                            cell_rates[i]);
+      std::vector<dealii::SymmetricTensor<2, 2>> rates(s.cloud.size());
+      for (unsigned int p = 0; p < rates.size(); ++p)
+        {
+          rates[p][0][0] = nodal[0][p];
+          rates[p][1][1] = nodal[1][p];
+          rates[p][0][1] = nodal[2][p];
+        }
+      return rates;
     }
 
 
@@ -868,7 +950,10 @@ namespace surfin
       // the uninterrupted one.
       // Start from the motion of the last step continued over dt.
       if (contact)
-        contact->start_step();
+        {
+          contact->start_step();
+          predict_contact_statuses(dt);
+        }
       if (parameters.velocity_predictor)
         for (unsigned int i = 0; i < delta.size(); ++i)
           if (dof_is_displacement[i])
@@ -1273,6 +1358,11 @@ namespace surfin
                                    local.cell_index * quadrature.size());
             });
         }
+
+      // The traction history of the contact prediction, from the history
+      // at the start of the step.
+      if (contact && parameters.contact.predict_tractions)
+        s.cloud.stress_rate = nodal_stress_rate(dt);
 
       if (!moves_mesh())
         {

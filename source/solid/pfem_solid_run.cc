@@ -91,6 +91,7 @@ namespace surfin
         summary.n_steps                = state->step;
         summary.n_rollbacks            = state->n_rollbacks;
         summary.n_newton_iterations    = state->n_newton;
+        summary.n_contact_corrections  = state->n_contact_corrections;
         summary.completed              = state->time >= end - eps;
         summary.stop_reason            = stop_reason;
         summary.contact                = contact_statistics;
@@ -161,6 +162,7 @@ namespace surfin
               s.time   = target;
               s.step += 1;
               s.n_newton += iterations;
+              s.n_contact_corrections += contact_statistics.n_corrected;
               s.reaction_force   = reaction;
               s.reaction_force_x = reaction_x;
               s.monitor_uy       = monitor;
@@ -375,6 +377,8 @@ namespace surfin
       if (contact)
         out << ",\n  \"contact\": {\"elements\": " << summary.contact.n_elements
             << ", \"active\": " << summary.contact.n_active
+            << ", \"statuses_corrected_by_newton\": "
+            << summary.n_contact_corrections
             << ", \"min_pressure\": " << summary.contact.min_pressure
             << ", \"max_pressure\": " << summary.contact.max_pressure << "}";
       out << "\n}\n";
@@ -396,6 +400,7 @@ namespace surfin
         field(s.output_index);
         field(s.n_rollbacks);
         field(s.n_newton);
+        field(s.n_contact_corrections);
         field(s.n_easy_steps);
         field(s.reaction_force);
         field(s.reaction_force_x);
@@ -405,6 +410,7 @@ namespace surfin
         field(s.cloud.X);
         field(s.cloud.u);
         field(s.cloud.velocity);
+        field(s.cloud.stress_rate);
         field(s.cloud.d_avg);
         field(s.cloud.phi);
         field(s.cloud.temperature);

@@ -300,7 +300,7 @@ namespace surfin
      * would be left in no cell).
      *
      * Data of the new points (4.3.1, "interpolation of node data"): X, u,
-     * velocity, d_avg and phi are interpolated linearly, i.e. averaged over
+     * velocity, stress_rate, d_avg and phi are interpolated linearly, i.e. averaged over
      * the three corners (centroid) or the two ends (midpoints); for d_avg
      * this is the average the thesis recommends. Since u is interpolated,
      * a point inserted on a Dirichlet edge starts with the interpolated

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/base/tensor.h>
 
 #include <array>
@@ -27,6 +28,10 @@ namespace surfin
       std::vector<Vector2> u;
       /// Velocity at t_n.
       std::vector<Vector2> velocity;
+      /// Rate of the in-plane Cauchy stress over the step that ended at
+      /// t_n, averaged from the adjacent cells: the traction history of the
+      /// contact prediction (4.47) (zero where it is not used).
+      std::vector<dealii::SymmetricTensor<2, 2>> stress_rate;
       /// Average distance to the neighbours in the previous mesh, (2.54).
       std::vector<double> d_avg;
       /// Nodal volume dilatation phi of the u-phi (P1P1) element (1 =

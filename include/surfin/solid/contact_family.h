@@ -28,7 +28,12 @@ namespace surfin
       unsigned int freeze_active_set_after = 10;
       /// How often a step that converged on a frozen active set which its
       /// converged state contradicts releases the set and iterates on.
-      unsigned int                     active_set_releases = 2;
+      unsigned int active_set_releases = 2;
+      /// Whether the statuses of a step's first Newton iteration come from
+      /// the prediction (4.47) instead of the effective gaps at its start,
+      /// and whether it extrapolates the tractions too.
+      bool                             predict_gaps      = true;
+      bool                             predict_tractions = true;
       remeshing::ContactMeshParameters mesh;
 
       /// Declares subsection "contact" with subsection "contact mesh".
@@ -46,6 +51,10 @@ namespace surfin
       /// Active elements whose base side and opposite node belong to one
       /// body (self-contact, 4.3.5).
       unsigned int n_active_self_contact = 0;
+      /// Elements whose converged status differs from their status in the
+      /// step's first Newton iteration (predicted, or indicated at its
+      /// start): how often the Newton iterations had to correct the set.
+      unsigned int n_corrected = 0;
       /// Smallest and largest contact pressure -lambda_N of the active
       /// elements (0 without any).
       double min_pressure = 0.0;
@@ -108,6 +117,37 @@ namespace surfin
       /// Forget the statuses (a new step starts from the indicators).
       void
       start_step();
+
+      /// The kernel and the history of a bulk cell.
+      using CellKernel = std::function<const ElementKernel &(unsigned int)>;
+      using CellHistory =
+        std::function<const QuadratureHistory &(unsigned int)>;
+      /// The velocity of a point at t_n.
+      using PointVelocity = std::function<dealii::Tensor<1, 2>(unsigned int)>;
+
+      /**
+       * The statuses of the first Newton iteration of a step of length
+       * @p dt by the prediction (4.47) (does nothing unless predict_gaps):
+       * the effective gaps at t_n (@p start: the
+       * unknowns of a point at t_n), extrapolated by their change over the
+       * last step, which the element takes at the placements moved back by
+       * dt v_n (@p velocity of a point) with the base cell's stress minus dt
+       * times the mean @p stress_rate of its corners (per point, see
+       * PointCloud::stress_rate; not without predict_tractions). With equal
+       * steps these are X_{n-1} and the stress at t_{n-1}, and for gaps linear
+       * in the placements the result is (4.47) exactly; otherwise the change is
+       * taken over dt instead of dt_n, which agrees to first order. The first
+       * assembly keeps these statuses; later ones follow the indicators again.
+       * Call after start_step().
+       */
+      void
+      predict_statuses(
+        const CellKernel                                 &kernel_of,
+        const CellHistory                                &history_of,
+        const PointValues                                &start,
+        const PointVelocity                              &velocity,
+        const std::vector<dealii::SymmetricTensor<2, 2>> &stress_rate,
+        const double                                      dt);
       /// Keep the statuses from now on (see freeze_active_set_after).
       void
       freeze_active_set()
@@ -177,8 +217,14 @@ namespace surfin
       /// status.
       std::vector<double>                     slip_directions;
       std::vector<contact::ContactQuantities> last_quantities;
-      bool                                    frozen  = false;
-      bool                                    changed = false;
+      /// Whether element k has not been assembled in this step yet, and its
+      /// status at that first assembly.
+      std::vector<bool>                   first_assembly;
+      std::vector<contact::ContactStatus> initial_statuses;
+      /// Whether the statuses of the first assembly were predicted.
+      bool predicted = false;
+      bool frozen    = false;
+      bool changed   = false;
     };
   } // namespace solid
 } // namespace surfin

@@ -112,7 +112,10 @@ namespace surfin
       unsigned int n_steps                = 0;
       unsigned int n_rollbacks            = 0;
       unsigned int n_newton_iterations    = 0;
-      bool         completed              = false;
+      /// Contact statuses that the Newton iterations corrected, summed over
+      /// the steps (the misses of the first iteration's active set).
+      unsigned int n_contact_corrections = 0;
+      bool         completed             = false;
       /// "end time reached", "stop after steps", "time step below the
       /// minimum", or the signal that stopped the run ("SIGTERM").
       std::string stop_reason;
@@ -181,6 +184,9 @@ namespace surfin
         unsigned int output_index     = 0;
         unsigned int n_rollbacks      = 0;
         unsigned int n_newton         = 0;
+        /// Contact statuses corrected by the Newton iterations, summed over
+        /// the steps (ContactStatistics::n_corrected).
+        unsigned int n_contact_corrections = 0;
         /// Steps in a row with fewer than 6 Newton iterations since dt last
         /// changed.
         unsigned int n_easy_steps     = 0;
@@ -357,6 +363,19 @@ namespace surfin
       /// forces) of assemble().
       void
       assemble_contact(const bool with_matrix);
+      /// The displacement (and phi) of a point in @p unknowns (the solution
+      /// or the solution at t_n).
+      ContactFamily::PointValues
+      point_values(const dealii::Vector<double> &unknowns) const;
+      /// The contact statuses of the first Newton iteration of a step of
+      /// length @p dt by the prediction (4.47).
+      void
+      predict_contact_statuses(const double dt);
+      /// The rate of the cells' stress over the step of length @p dt just
+      /// converged (at its start history), averaged to the points: the
+      /// traction history of the contact prediction.
+      std::vector<dealii::SymmetricTensor<2, 2>>
+      nodal_stress_rate(const double dt) const;
       /**
        * Weight of the phi equations in the linear system: GMRES measures
        * the residual in the Euclidean norm of both blocks together, and the
