@@ -39,6 +39,15 @@ find_library(KLU_LIBRARY klu REQUIRED)
 target_include_directories(surfin PRIVATE ${KLU_INCLUDE_DIR})
 target_link_libraries(surfin ${KLU_LIBRARY})
 
+# The scenes of the PFEM applications live in their application folders; the
+# tests of the solver modules run them too, so they are built with their
+# module.
+if("solid" IN_LIST SURFIN_MODULES)
+  add_subdirectory(applications/asperity_shearing/scenes)
+endif()
+if("deposition" IN_LIST SURFIN_MODULES)
+  add_subdirectory(applications/ded_deposition/scenes)
+endif()
 if("${SURFIN_MODULES}" STREQUAL "${SURFIN_ALL_MODULES}")
   add_subdirectory(applications)
 endif()

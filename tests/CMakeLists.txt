@@ -1,6 +1,12 @@
 # Tests in deal.II's harness: every <name>.output with a <name>.cc (unit test) or <name>.prm
 # (application test) is picked up. Outputs are compared with numdiff.
 set(TEST_LIBRARIES surfin)
+# The applications' scenes, which the solver tests run by name.
+foreach(_scenes asperity_shearing_scenes ded_deposition_scenes)
+  if(TARGET ${_scenes})
+    list(APPEND TEST_LIBRARIES ${_scenes})
+  endif()
+endforeach()
 set(TEST_TIME_LIMIT 600)
 # The .mpirun=N tests: Open MPI starts processes as root only when told (CI
 # runs as root).

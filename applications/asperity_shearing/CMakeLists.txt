@@ -1,4 +1,4 @@
 add_executable(asperity_shearing main.cc)
 deal_ii_setup_target(asperity_shearing)
-target_link_libraries(asperity_shearing surfin)
+target_link_libraries(asperity_shearing asperity_shearing_scenes surfin)
 set_target_properties(asperity_shearing PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

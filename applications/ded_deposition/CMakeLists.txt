@@ -1,4 +1,4 @@
 add_executable(ded_deposition main.cc)
 deal_ii_setup_target(ded_deposition)
-target_link_libraries(ded_deposition surfin)
+target_link_libraries(ded_deposition ded_deposition_scenes surfin)
 set_target_properties(ded_deposition PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

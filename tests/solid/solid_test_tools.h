@@ -19,9 +19,13 @@
 
 namespace test_tools
 {
+  /// The scene file @p name of parameter_files/asperity_shearing, or the
+  /// file @p name itself if it ends in ".prm".
   inline std::string
   scene_file(const std::string &name)
   {
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".prm") == 0)
+      return name;
     return std::string(SOURCE_DIR) +
            "/../../parameter_files/asperity_shearing/" + name + ".prm";
   }

@@ -9,6 +9,77 @@ namespace surfin
 {
   namespace solid
   {
+    /**
+     * Two periodic cut-outs of surfaces with one sinusoidal asperity each,
+     * sheared off against each other (section 4.5.2, figure 4.27; the
+     * figure's dimensions are not in the text, so the geometry is a
+     * reconstruction: doc/pfem_solid.md and the scene's .prm say which and
+     * why). Body 0, the substrate, spans [0, period] x [0, substrate height]
+     * with the asperity y = h_s + A (1 + cos(2 pi (x - x_0) / w)) / 2 for
+     * |x - x_0| <= w / 2 on top; body 1, the counter body, hangs above it
+     * with its asperity pointing down, its tip the interference below the
+     * substrate asperity's crest and its flat part as far above the crest,
+     * and is upper thickness thick above that. Seeds: the seed size
+     * everywhere, growing linearly to the substrate edge seed size towards
+     * the substrate's bottom below the grading height. The substrate's
+     * bottom is fixed (tag bottom), the counter body's top edge (tag top)
+     * moves by the top displacement in x (linear ramp over the end time)
+     * with u_y = 0, and the side edges of each body are periodic images.
+     * Reported: the horizontal (and vertical) reaction of the top edge and
+     * u_y of its left corner.
+     */
+    class AsperityPair : public Scene
+    {
+    public:
+      /// Declares subsection "asperity pair".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return top;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+      bool
+      periodic_sides() const override
+      {
+        return true;
+      }
+
+      /// Height of the substrate's surface at @p x.
+      double
+      substrate_surface(const double x) const;
+      /// Height of the counter body's surface at @p x.
+      double
+      counter_surface(const double x) const;
+
+    private:
+      double period                   = 20.0;
+      double substrate_height         = 5.0;
+      double asperity_height          = 2.5;
+      double asperity_width           = 10.0;
+      double substrate_asperity_x     = 12.5;
+      double counter_asperity_x       = 8.5;
+      double interference             = 1.25;
+      double upper_thickness          = 7.5;
+      double seed_size                = 0.5;
+      double substrate_edge_seed_size = 2.0;
+      double grading_height           = 3.0;
+      double top_displacement         = 4.0;
+    };
+
+
     namespace
     {
       using remeshing::Point2;
@@ -293,5 +364,13 @@ namespace surfin
         }
       return result;
     }
-  } // namespace solid
+
+    namespace
+    {
+      const SceneRegistration<AsperityPair>
+        registration("asperity pair",
+                     "two periodic surfaces with one asperity each, sheared "
+                     "off against each other (subsection \"asperity pair\").");
+    } // namespace
+  }   // namespace solid
 } // namespace surfin

@@ -8,6 +8,78 @@ namespace surfin
 {
   namespace solid
   {
+    /**
+     * A rectangle [0, width] x [0, height] of rows x columns edges, every
+     * other row of points shifted by half an edge with end points added
+     * (section 4.1.3.1), so that the Delaunay mesh is regular. Edge tags:
+     * left, right, bottom, top; the part 0 <= x <= load end of the top edge
+     * carries the load: a prescribed vertical displacement (an indenter, u_x
+     * free), a vertical dead-load traction t0 = P.N given as nodal forces
+     * of the reference edges, or a horizontal displacement with u_y = 0
+     * (simple shear, with periodic side edges a homogeneous state). The
+     * monitored point is the top-left corner. Optionally a slot (a notch) is
+     * cut into the left edge at mid-height.
+     */
+    class RectangleBlock : public Scene
+    {
+    public:
+      /// Declares subsections "geometry" and "boundary conditions".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return loaded;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+      bool
+      periodic_sides() const override
+      {
+        return periodic;
+      }
+
+      /// The length of one edge of the seed grid.
+      double
+      seed_length() const
+      {
+        return width / columns;
+      }
+
+    private:
+      double       width      = 2.0;
+      double       height     = 1.0;
+      unsigned int columns    = 8;
+      unsigned int rows       = 4;
+      bool         shift_rows = true;
+
+      /// Constrained components of the four edges.
+      std::array<std::array<bool, 2>, 4> edge_fixed{};
+      bool                               load_is_traction = false;
+      /// The loaded part of the top edge is moved in x (u_y = 0) instead.
+      bool load_is_shear = false;
+      /// Whether the left and right edges are periodic images.
+      bool   periodic   = false;
+      double load_end_x = 1.0;
+      double load_value = -0.2;
+      /// A slot cut into the left edge at mid-height (no points in
+      /// x < notch depth, |y - height / 2| < notch height / 2).
+      double notch_depth  = 0.0;
+      double notch_height = 0.0;
+    };
+
+
     namespace
     {
       const char *const edge_names[4] = {"left", "right", "bottom", "top"};
@@ -230,5 +302,14 @@ namespace surfin
         }
       return result;
     }
-  } // namespace solid
+
+    namespace
+    {
+      const SceneRegistration<RectangleBlock>
+        registration("rectangle block",
+                     "the rubber blocks of 4.1.3 (subsections 'geometry', "
+                     "'boundary conditions').",
+                     true);
+    } // namespace
+  }   // namespace solid
 } // namespace surfin

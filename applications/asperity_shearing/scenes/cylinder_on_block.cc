@@ -9,6 +9,63 @@ namespace surfin
 {
   namespace solid
   {
+    /**
+     * A cylinder of radius R pressed onto a block (the NAFEMS roller of
+     * code_aster SSNP154), as a half model with the symmetry line x = 0:
+     * body 0 is the block [0, half width] x [-height, 0], body 1 the quarter
+     * disk of centre (0, R) below y = R, touching the block at the origin.
+     * Points are seeded with the spacing h = h_0 + g r (r the distance from
+     * the origin) on the boundaries and on rings around the origin, so that
+     * the contact zone is resolved finely and the far field coarsely.
+     * Symmetry u_x = 0 on x = 0 (tag left), the block's bottom fixed (tag
+     * bottom), the cylinder's top edge y = R moved in y by the top
+     * displacement (tag top, linear ramp). Reported: the vertical reaction
+     * of the top edge (half the load) and u_y of its point on x = 0.
+     * As a full model (for tangential loads, which are not symmetric) the
+     * block spans [-half width, half width], the cylinder is the half disk
+     * below y = R, and the top edge moves sideways after it moved down.
+     */
+    class CylinderOnBlock : public Scene
+    {
+    public:
+      /// Declares subsection "cylinder on block".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return top;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+    private:
+      double radius           = 50.0;
+      double half_width       = 100.0;
+      double height           = 200.0;
+      double contact_spacing  = 0.25;
+      double growth           = 0.03;
+      double top_displacement = -1.55;
+      /// The whole roller (x from -half width to half width, no symmetry
+      /// line) with a tangential displacement of the top edge after the
+      /// normal one (the normal one ramps up over the first normal stage
+      /// fraction of the time, the tangential one over the rest).
+      bool   full_model              = false;
+      double tangential_displacement = 0.0;
+      double normal_stage            = 1.0;
+    };
+
+
     using remeshing::Point2;
 
 
@@ -222,5 +279,13 @@ namespace surfin
         }
       return result;
     }
-  } // namespace solid
+
+    namespace
+    {
+      const SceneRegistration<CylinderOnBlock>
+        registration("cylinder on block",
+                     "a half cylinder pressed onto a block (subsection "
+                     "\"cylinder on block\").");
+    } // namespace
+  }   // namespace solid
 } // namespace surfin

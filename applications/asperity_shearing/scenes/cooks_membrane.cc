@@ -5,6 +5,46 @@ namespace surfin
 {
   namespace solid
   {
+    /**
+     * Cook's membrane: the quadrilateral with corners (0, 0), (48, 44),
+     * (48, 60), (0, 44) mm (section 4.5.1), seeded with an n x n grid of the
+     * bilinear map of the unit square, the left edge clamped and a vertical
+     * dead load of given total force (per unit thickness) on the right edge,
+     * distributed as a uniform traction: each right-edge segment's share goes
+     * half to each end point (1/n of the total at inner nodes, 1/(2n) at the
+     * corners, as in the thesis). Reported: the vertical reaction of the
+     * clamped edge and the vertical displacement of the tip (48, 60).
+     */
+    class CooksMembrane : public Scene
+    {
+    public:
+      /// Declares subsection "Cook's membrane".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return left;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+    private:
+      unsigned int elements_per_side = 16;
+      double       total_load        = 1.0;
+    };
+
+
     void
     CooksMembrane::declare_parameters(dealii::ParameterHandler &prm)
     {
@@ -78,5 +118,12 @@ namespace surfin
         result.fixed = {{true, true}};
       return result;
     }
-  } // namespace solid
+
+    namespace
+    {
+      const SceneRegistration<CooksMembrane>
+        registration("Cook's membrane",
+                     "section 4.5.1 (subsection \"Cook's membrane\").");
+    } // namespace
+  }   // namespace solid
 } // namespace surfin

@@ -5,6 +5,59 @@ namespace surfin
 {
   namespace solid
   {
+    /**
+     * Two blocks stacked on each other, for contact between bodies: the
+     * lower block [0, width] x [0, lower height] (body 0) and the upper block
+     * [0, width] x [lower height + initial gap, lower height + initial gap +
+     * upper height] (body 1), each
+     * seeded with its own grid of columns x rows cells (the grids need not
+     * match at the interface). The bottom edge is fixed in y, the top edge
+     * moves in y by the top displacement (linear ramp), and the left
+     * corners of both edges are fixed in x; everything else is free, so
+     * that a homogeneous material gives a homogeneous state (the contact
+     * patch test). Alternatively the bottom and top edges are held in x,
+     * the top moved by a horizontal displacement (sliding under
+     * friction). Reported: the vertical reaction of the top edge and the
+     * vertical displacement of its left corner.
+     */
+    class ContactBlocks : public Scene
+    {
+    public:
+      /// Declares subsection "contact blocks".
+      static void
+      declare_parameters(dealii::ParameterHandler &prm);
+      void
+      parse_parameters(dealii::ParameterHandler &prm) override;
+
+      void
+      create_points(remeshing::PointCloud &cloud) const override;
+      PointCondition
+      condition(const std::uint8_t tags) const override;
+      std::uint8_t
+      reaction_tag() const override
+      {
+        return top;
+      }
+      std::uint8_t
+      monitor_tag() const override
+      {
+        return monitor;
+      }
+
+    private:
+      double                      width            = 1.0;
+      std::array<double, 2>       heights          = {{1.0, 1.0}};
+      std::array<unsigned int, 2> columns          = {{10, 11}};
+      std::array<unsigned int, 2> rows             = {{10, 11}};
+      double                      initial_gap      = 0.0;
+      double                      top_displacement = -0.1;
+      /// Whether the bottom and top edges are held in x (the top moved by
+      /// top_displacement_x), else only their left corners (at x = 0).
+      bool   edges_held_in_x    = false;
+      double top_displacement_x = 0.0;
+    };
+
+
     namespace
     {
       const char *const block_names[2] = {"lower", "upper"};
@@ -138,5 +191,12 @@ namespace surfin
         }
       return result;
     }
-  } // namespace solid
+
+    namespace
+    {
+      const SceneRegistration<ContactBlocks> registration(
+        "contact blocks",
+        "two stacked blocks in contact (subsection \"contact blocks\").");
+    } // namespace
+  }   // namespace solid
 } // namespace surfin
