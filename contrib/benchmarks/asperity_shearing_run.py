@@ -3,8 +3,10 @@
 wall time, steps, the share of each part of a step (contact meshing among
 them) and the events, side by side in the same invocation: the scene as
 shipped (material-separation breakpoints onset 0.3, failure 0.6), the same
-at l_seed = 0.35 mm (about 4000 elements, the thesis' count), and the
-breakpoints of figure 4.20 (1.5, 3), with which the run does not crack.
+at l_seed = 0.35 mm (about 4000 elements, the thesis' count), the same
+stopped just after the self-contact (what the 5-minute target measures),
+and the breakpoints of figure 4.20 (1.5, 3), with which the run does not
+crack.
 Writes doc/benchmarks/asperity_shearing.md and asperity_shearing_history.png
 (the reaction against the displacement, figure 4.28, of the first two).
 
@@ -20,10 +22,15 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
+FINE = ["--set", "asperity pair/seed size=0.35", "--set", "point adaptivity/l_seed=0.35"]
 # (label, folder, the legend of history.png, overrides)
 VARIANTS = [("scene: onset 0.3, failure 0.6", "l_seed 0.5 mm", []),
-            ("scene at l_seed = 0.35 mm", "l_seed 0.35 mm",
-             ["--set", "asperity pair/seed size=0.35", "--set", "point adaptivity/l_seed=0.35"]),
+            ("scene at l_seed = 0.35 mm", "l_seed 0.35 mm", FINE),
+            # The issue's measure: to complete separation and self-contact.
+            # The same velocity (displacement / end time) and output times,
+            # so that the run takes the same steps up to its end.
+            ("l_seed = 0.35 mm to the self-contact (610 ms)", "l_seed 0.35 mm to 610 ms",
+             FINE + ["--set", "time/end time=610", "--set", "asperity pair/top displacement=2.44"]),
             ("figure 4.20: onset 1.5, failure 3", "figure 4.20 breakpoints",
              ["--set", "remeshing/material separation/onset strain=1.5",
               "--set", "remeshing/material separation/failure strain=3"])]
