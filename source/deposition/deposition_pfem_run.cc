@@ -29,7 +29,9 @@ namespace surfin
         "connection_mass,internal_energy,external_heat,surface_heat_loss,"
         "sink_heat\n";
 
-      constexpr std::uint64_t restart_magic = 0x73757266444544'03ull;
+      // Bumped whenever the layout of the state changes (04: the points'
+      // stress rate).
+      constexpr std::uint64_t restart_magic = 0x73757266444544'04ull;
 
       /// Every field of the run state, in restart-file order.
       template <typename StateType, typename Visitor>

@@ -70,9 +70,11 @@ namespace surfin
         "without the change of the tractions; none: from the effective "
         "gaps at the start of the step, so that a contact that closes or "
         "opens during the step is found only by the Newton iterations. "
-        "Measured in doc/pfem_solid.md: the prediction halves to quarters "
-        "the statuses the iterations correct, but does not make the "
-        "asperity scene cheaper.");
+        "Measured in doc/pfem_solid.md: where a gap closes in rigid motion "
+        "the prediction is exact (no status corrected, against all "
+        "interface elements without it); on the whole asperity scene it "
+        "corrects 14 % fewer statuses (gaps alone 28 %) but does not make "
+        "the run cheaper.");
       prm.enter_subsection("contact mesh");
       remeshing::ContactMeshParameters::declare_parameters(prm);
       prm.leave_subsection();

@@ -29,8 +29,9 @@ namespace surfin
       // Bumped whenever the layout of the state changes (0002: plastic
       // history per quadrature point; 0003: the solver history after the
       // state; 0004: the points' temperature; 0005: the horizontal reaction;
-      // 0006: the events).
-      constexpr std::uint64_t restart_magic = 0x73757266696e0006ull;
+      // 0006: the events; 0007: the points' stress rate and the corrected
+      // contact statuses).
+      constexpr std::uint64_t restart_magic = 0x73757266696e0007ull;
 
       /// The number of bodies (distinct groups) of @p cloud.
       unsigned int

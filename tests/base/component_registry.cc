@@ -1,7 +1,7 @@
 // base::ComponentRegistry, the choice of components by name (the scenes of
 // the PFEM applications): registration, the documented selection in
 // alphabetical order, the default, and the errors for a name registered
-// twice, an unknown name and an empty registry.
+// twice, a second default, an unknown name and an empty registry.
 #include <surfin/base/component_registry.h>
 
 #include <iostream>
@@ -84,6 +84,7 @@ main()
       }
   };
   error([] { shapes().add("square", {"again", nullptr, nullptr}); });
+  error([] { shapes().add("disc", {"round", nullptr, nullptr}, true); });
   error([] { shapes().create("circle"); });
   error([] {
     dealii::ParameterHandler               empty_prm;

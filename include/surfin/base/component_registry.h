@@ -34,10 +34,16 @@ namespace surfin
       };
 
       /// Adds a component; @p is_default makes it the default choice.
-      /// Throws std::logic_error if @p name is taken.
+      /// Throws std::logic_error if @p name is taken or a second default is
+      /// given.
       void
       add(const std::string &name, Entry entry, const bool is_default = false)
       {
+        // The order of registrations depends on the link order: a second
+        // default would win by chance.
+        if (is_default && !default_name.empty())
+          throw std::logic_error("'" + name + "' and '" + default_name +
+                                 "' are both registered as the default");
         if (!entries.emplace(name, std::move(entry)).second)
           throw std::logic_error("two components are registered as '" + name +
                                  "'");

@@ -133,10 +133,13 @@ namespace surfin
        * last step, which the element takes at the placements moved back by
        * dt v_n (@p velocity of a point) with the base cell's stress minus dt
        * times the mean @p stress_rate of its corners (per point, see
-       * PointCloud::stress_rate; not without predict_tractions). With equal
-       * steps these are X_{n-1} and the stress at t_{n-1}, and for gaps linear
-       * in the placements the result is (4.47) exactly; otherwise the change is
-       * taken over dt instead of dt_n, which agrees to first order. The first
+       * PointCloud::stress_rate; not without predict_tractions). Velocity and
+       * stress rate are the last step's changes over dt_n, so for effective
+       * gaps linear in the placements and the stress this is (4.47) with its
+       * factor dt / dt_n exactly; otherwise the change is evaluated over
+       * (dt / dt_n) of the last step instead of all of it (the same for equal
+       * steps, where the placements are X_{n-1}), which agrees to first
+       * order. The first
        * assembly keeps these statuses; later ones follow the indicators again.
        * Call after start_step().
        */
