@@ -202,26 +202,14 @@ namespace surfin
       const bool tractions = parameters.predict_tractions;
       for (unsigned int k = 0; k < elements.size(); ++k)
         {
-          const unsigned int                  base    = mesh.cells[k].base_cell;
-          const auto                         &corners = base_cells[k];
-          std::array<dealii::Point<2>, 3>     X_corners;
-          std::array<dealii::Tensor<1, 2>, 3> du_corners;
-          std::array<double, 3>               phi_corners;
-          dealii::SymmetricTensor<2, 2>       stress_change;
-          for (unsigned int v = 0; v < 3; ++v)
-            {
-              X_corners[v] = X[corners[v]];
-              start(corners[v], du_corners[v], phi_corners[v]);
-              if (tractions)
-                stress_change += (dt / 3.0) * stress_rate[corners[v]];
-            }
-          dealii::SymmetricTensor<2, 2> sigma;
-          kernel_of(base).centre_stress(X_corners,
-                                        history_of(base),
-                                        du_corners,
-                                        phi_corners,
-                                        sigma,
-                                        nullptr);
+          const unsigned int base    = mesh.cells[k].base_cell;
+          const auto        &corners = base_cells[k];
+          const auto         sigma   = base_cell_stress(
+            kernel_of(base), history_of(base), X, corners, start);
+          dealii::SymmetricTensor<2, 2> stress_change;
+          if (tractions)
+            for (const unsigned int p : corners)
+              stress_change += (dt / 3.0) * stress_rate[p];
 
           const auto                         &nodes = mesh.cells[k].nodes;
           std::array<dealii::Tensor<1, 2>, 3> du, du_before;
@@ -346,28 +334,15 @@ namespace surfin
       for (unsigned int i = 0; i < 4; ++i)
         values(points[i], du[i], phi[i]);
 
-      // The base cell's stress from its corners (in the cell's order).
-      std::array<dealii::Point<2>, 3>     X_corners;
-      std::array<dealii::Tensor<1, 2>, 3> du_corners;
-      std::array<double, 3>               phi_corners;
-      std::array<unsigned int, 3>         corner_point;
+      // The base cell's stress, and where its corners are among the
+      // element's points (to chain its derivatives).
+      CornerStressDerivatives d_sigma;
+      const auto              sigma = base_cell_stress(
+        kernel, history, X, corners, values, tangent ? &d_sigma : nullptr);
+      std::array<unsigned int, 3> corner_point;
       for (unsigned int v = 0; v < 3; ++v)
-        {
-          corner_point[v] =
-            std::find(points.begin(), points.end(), corners[v]) -
-            points.begin();
-          X_corners[v]   = X[corners[v]];
-          du_corners[v]  = du[corner_point[v]];
-          phi_corners[v] = phi[corner_point[v]];
-        }
-      dealii::SymmetricTensor<2, 2>                               sigma;
-      std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3> d_sigma;
-      kernel.centre_stress(X_corners,
-                           history,
-                           du_corners,
-                           phi_corners,
-                           sigma,
-                           tangent ? &d_sigma : nullptr);
+        corner_point[v] =
+          std::find(points.begin(), points.end(), corners[v]) - points.begin();
 
       const std::array<dealii::Tensor<1, 2>, 3> du_abc = {
         {du[0], du[1], du[2]}};
@@ -425,6 +400,28 @@ namespace surfin
                   K_sigma(i, 2) * ds[0][1];
               }
         }
+    }
+
+
+    dealii::SymmetricTensor<2, 2>
+    base_cell_stress(const ElementKernel                  &kernel,
+                     const QuadratureHistory              &history,
+                     const std::vector<remeshing::Point2> &X,
+                     const std::array<unsigned int, 3>    &corners,
+                     const ContactFamily::PointValues     &values,
+                     CornerStressDerivatives              *d_sigma)
+    {
+      std::array<dealii::Point<2>, 3>     X_corners;
+      std::array<dealii::Tensor<1, 2>, 3> du;
+      std::array<double, 3>               phi;
+      for (unsigned int v = 0; v < 3; ++v)
+        {
+          X_corners[v] = X[corners[v]];
+          values(corners[v], du[v], phi[v]);
+        }
+      dealii::SymmetricTensor<2, 2> sigma;
+      kernel.centre_stress(X_corners, history, du, phi, sigma, d_sigma);
+      return sigma;
     }
   } // namespace solid
 } // namespace surfin

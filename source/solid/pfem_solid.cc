@@ -849,8 +849,7 @@ namespace surfin
     PFEMSolid::nodal_stress_rate(const double dt) const
     {
       // The stress of each cell as the contact elements take it from their
-      // base cell (ElementKernel::centre_stress), at the end and the start
-      // of the step.
+      // base cell, at the end and the start of the step.
       const auto                        &s     = *state;
       const auto                         end   = point_values(s.solution);
       const auto                         start = point_values(s.old_solution);
@@ -860,22 +859,11 @@ namespace surfin
         rates.resize(s.mesh.cells.size());
       for (unsigned int c = 0; c < s.mesh.cells.size(); ++c)
         {
-          std::array<dealii::SymmetricTensor<2, 2>, 2> sigma;
-          for (unsigned int at = 0; at < 2; ++at)
-            {
-              std::array<dealii::Point<2>, 3>     X;
-              std::array<dealii::Tensor<1, 2>, 3> du;
-              std::array<double, 3>               phi;
-              for (unsigned int v = 0; v < 3; ++v)
-                {
-                  const unsigned int p = s.mesh.cells[c][v];
-                  X[v]                 = s.cloud.X[p];
-                  (at == 0 ? start : end)(p, du[v], phi[v]);
-                }
-              kernel_of(c).centre_stress(
-                X, s.history[c * n_q], du, phi, sigma[at], nullptr);
-            }
-          const auto rate  = (sigma[1] - sigma[0]) / dt;
+          const auto stress_at = [&](const ContactFamily::PointValues &at) {
+            return base_cell_stress(
+              kernel_of(c), s.history[c * n_q], s.cloud.X, s.mesh.cells[c], at);
+          };
+          const auto rate  = (stress_at(end) - stress_at(start)) / dt;
           cell_rates[0][c] = rate[0][0];
           cell_rates[1][c] = rate[1][1];
           cell_rates[2][c] = rate[0][1];

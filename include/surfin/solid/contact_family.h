@@ -229,5 +229,24 @@ namespace surfin
       bool frozen    = false;
       bool changed   = false;
     };
+
+    /// The derivatives of a cell's stress with respect to the unknowns of
+    /// its corners: d_sigma[corner][component].
+    using CornerStressDerivatives =
+      std::array<std::array<dealii::SymmetricTensor<2, 2>, 3>, 3>;
+
+    /**
+     * The stress that a contact element takes from its base cell ((4.39),
+     * (4.40)): ElementKernel::centre_stress of the bulk cell with the
+     * points @p corners (placements @p X on B_n, unknowns from @p values),
+     * and its derivatives into @p d_sigma if given.
+     */
+    dealii::SymmetricTensor<2, 2>
+    base_cell_stress(const ElementKernel                  &kernel,
+                     const QuadratureHistory              &history,
+                     const std::vector<remeshing::Point2> &X,
+                     const std::array<unsigned int, 3>    &corners,
+                     const ContactFamily::PointValues     &values,
+                     CornerStressDerivatives              *d_sigma = nullptr);
   } // namespace solid
 } // namespace surfin
