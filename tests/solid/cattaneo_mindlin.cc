@@ -19,10 +19,7 @@
 // statuses, and the time step collapses in the normal stage.
 #include "solid_test_tools.h"
 
-#include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace
 {
@@ -60,20 +57,13 @@ namespace
     unsigned int n = 0;
     for (unsigned int k = 1; k <= 4; ++k)
       {
-        std::ifstream in(folder + "/contact-elements-0000" + std::to_string(k) +
-                         ".csv");
-        std::string   line;
-        std::getline(in, line);
-        while (std::getline(in, line))
-          {
-            std::replace(line.begin(), line.end(), ',', ' ');
-            std::istringstream row(line);
-            double             x, y, pressure, normal_gap, tangential_gap;
-            int                status;
-            row >> x >> y >> pressure >> normal_gap >> tangential_gap >> status;
-            if (status != 0 && pressure < 0)
-              ++n;
-          }
+        const std::string file =
+          folder + "/contact-elements-0000" + std::to_string(k) + ".csv";
+        const auto pressure = test_tools::csv_column(file, "pressure");
+        const auto status   = test_tools::csv_column(file, "status");
+        for (unsigned int i = 0; i < pressure.size(); ++i)
+          if (status[i] != 0 && pressure[i] < 0)
+            ++n;
       }
     return n;
   }

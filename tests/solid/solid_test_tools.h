@@ -186,11 +186,11 @@ namespace test_tools
     return 0;
   }
 
-  /// Column @p name of history.csv in @p folder.
+  /// Column @p name (from the header line) of the CSV file @p file.
   inline std::vector<double>
-  history_column(const std::string &folder, const std::string &name)
+  csv_column(const std::string &file, const std::string &name)
   {
-    std::ifstream in(folder + "/history.csv");
+    std::ifstream in(file);
     std::string   line;
     std::getline(in, line);
     std::vector<std::string> header;
@@ -211,6 +211,13 @@ namespace test_tools
         values.push_back(std::stod(cell));
       }
     return values;
+  }
+
+  /// Column @p name of history.csv in @p folder.
+  inline std::vector<double>
+  history_column(const std::string &folder, const std::string &name)
+  {
+    return csv_column(folder + "/history.csv", name);
   }
 
   /**
