@@ -12,27 +12,13 @@ Usage: asperity_contact_prediction.py [--binary build/bin/asperity_shearing]
        [--core 1]
 Build in Release first (contrib/build.sh); one core per run."""
 import argparse
-import json
 import os
-import subprocess
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
+from asperity_shearing_runs import ROOT, run_scene
+
 PREDICTIONS = ["gaps and tractions", "gaps", "none"]
 EVENTS = ["contact_closure", "crack_initiation", "separation", "self_contact"]
-
-
-def run(binary, core, prediction, folder):
-    args = [binary, SCENE, "--output", folder, "--set", "output/vtu every=0",
-            "--set", "output/print timing=false",
-            "--set", "contact/active set prediction=" + prediction]
-    env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    # A run that stops early (dt below the minimum) still writes summary.json.
-    subprocess.run(["taskset", "-c", str(core)] + args, env=env, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
-    with open(os.path.join(folder, "summary.json")) as f:
-        return json.load(f)
 
 
 def main():
@@ -43,8 +29,8 @@ def main():
     tmp = tempfile.mkdtemp()
     rows = []
     for prediction in PREDICTIONS:
-        s = run(arguments.binary, arguments.core, prediction,
-                os.path.join(tmp, prediction.replace(" ", "_")))
+        s = run_scene(arguments.binary, os.path.join(tmp, prediction.replace(" ", "_")),
+                      ["contact/active set prediction=" + prediction], core=arguments.core)
         events = " | ".join("-" if s["events"][e] is None else f"{s['events'][e]['time']:g}"
                             for e in EVENTS)
         rows.append(f"| {prediction} | {s['contact']['statuses_corrected_by_newton']} | "

@@ -19,9 +19,7 @@ Usage: asperity_element_cost.py [--binary build/bin/asperity_shearing]
 Build in Release first (contrib/build.sh)."""
 import argparse
 import csv
-import json
 import os
-import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
@@ -31,8 +29,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
+from asperity_shearing_runs import ROOT, run_scene
+
 ELEMENTS = ["P1P1", "TRI6"]
 SEEDS = [1.0, 0.7, 0.5, 0.35]
 END_TIME = 360.0
@@ -40,17 +38,12 @@ VELOCITY = 4e-3
 
 
 def run(binary, element, seed, folder):
-    args = [binary, SCENE, "--output", folder,
-            "--set", f"discretisation/element={element}",
-            "--set", f"asperity pair/seed size={seed}",
-            "--set", f"point adaptivity/l_seed={seed}",
-            "--set", f"time/end time={END_TIME:g}",
-            "--set", f"asperity pair/top displacement={VELOCITY * END_TIME:g}",
-            "--set", "output/vtu every=0", "--set", "output/print timing=false"]
-    env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    subprocess.run(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
+    summary = run_scene(binary, folder,
+                        [f"discretisation/element={element}",
+                         f"asperity pair/seed size={seed}",
+                         f"point adaptivity/l_seed={seed}",
+                         f"time/end time={END_TIME:g}",
+                         f"asperity pair/top displacement={VELOCITY * END_TIME:g}"])
     with open(os.path.join(folder, "history.csv")) as f:
         rows = list(csv.DictReader(f))
     return {"summary": summary,

@@ -14,39 +14,27 @@ Usage: asperity_shearing_run.py [--binary build/bin/asperity_shearing]
 Build in Release first (contrib/build.sh); one core per run."""
 import argparse
 import csv
-import json
 import os
 import shutil
 import subprocess
 import tempfile
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
-FINE = ["--set", "asperity pair/seed size=0.35", "--set", "point adaptivity/l_seed=0.35"]
-# (label, folder, the legend of history.png, overrides)
+from asperity_shearing_runs import ROOT, run_scene
+
+FINE = ["asperity pair/seed size=0.35", "point adaptivity/l_seed=0.35"]
+# (label, folder, the legend of history.png, settings)
 VARIANTS = [("scene: onset 0.3, failure 0.6", "l_seed 0.5 mm", []),
             ("scene at l_seed = 0.35 mm", "l_seed 0.35 mm", FINE),
             # The issue's measure: to complete separation and self-contact.
             # The same velocity (displacement / end time) and output times,
             # so that the run takes the same steps up to its end.
             ("l_seed = 0.35 mm to the self-contact (610 ms)", "l_seed 0.35 mm to 610 ms",
-             FINE + ["--set", "time/end time=610", "--set", "asperity pair/top displacement=2.44"]),
+             FINE + ["time/end time=610", "asperity pair/top displacement=2.44"]),
             ("figure 4.20: onset 1.5, failure 3", "figure 4.20 breakpoints",
-             ["--set", "remeshing/material separation/onset strain=1.5",
-              "--set", "remeshing/material separation/failure strain=3"])]
+             ["remeshing/material separation/onset strain=1.5",
+              "remeshing/material separation/failure strain=3"])]
 SECTIONS = ["remeshing", "contact_mesh", "transfer", "assembly", "solve", "output"]
 EVENTS = ["contact_closure", "crack_initiation", "separation", "self_contact"]
-
-
-def run(binary, extra, folder):
-    args = [binary, SCENE, "--output", folder, "--set", "output/vtu every=0",
-            "--set", "output/print timing=false"] + extra
-    env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    # A run that stops early (dt below the minimum) still writes summary.json.
-    subprocess.run(["taskset", "-c", "0"] + args, env=env, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
-    with open(os.path.join(folder, "summary.json")) as f:
-        return json.load(f)
 
 
 def main():
@@ -58,7 +46,7 @@ def main():
     rows, folders, elements = [], [], []
     for label, name, extra in VARIANTS:
         folder = os.path.join(tmp, name)
-        summary = run(binary, extra, folder)
+        summary = run_scene(binary, folder, extra, core=0)
         folders.append(folder)
         with open(os.path.join(folder, "history.csv")) as f:
             elements.append(next(csv.DictReader(f))["n_elements"])

@@ -17,8 +17,6 @@ import csv
 import glob
 import json
 import os
-import signal
-import subprocess
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
@@ -28,34 +26,27 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SCENE = os.path.join(ROOT, "parameter_files/asperity_shearing/asperity_shearing.prm")
+from asperity_shearing_runs import ROOT, run_scene
+
 ALPHAS = [1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1.0, 10.0, 100.0]
 COLUMNS = [("TRI3", "CPM"), ("P1P1", "CPM"), ("P1P1", "BTM-ISO2"), ("TRI6", "CPM")]
 SEED = 1.0
 
 
 def run(binary, alpha, element, transfer, folder, time_limit):
-    args = [binary, SCENE, "--output", folder,
-            "--set", f"asperity pair/seed size={SEED}",
-            "--set", "asperity pair/top displacement=2.4", "--set", "time/end time=600",
-            "--set", f"contact/alpha stab={alpha}",
-            "--set", f"discretisation/element={element}", "--set", f"transfer/method={transfer}",
-            "--set", "output/vtu every=0", "--set", "output/print timing=false"]
-    env = dict(os.environ, DEAL_II_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    # A run of an earlier invocation with the same --folder is taken as it is.
-    if not os.path.exists(os.path.join(folder, "summary.json")):
-        process = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL,
-                                   stderr=subprocess.DEVNULL)
-        try:
-            process.wait(timeout=time_limit)
-        except subprocess.TimeoutExpired:
-            # A run whose dt collapsed crawls on for hours: stopped, it
-            # writes its summary (stop reason SIGTERM) and counts as failed.
-            process.send_signal(signal.SIGTERM)
-            process.wait()
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
+    # A run of an earlier invocation with the same --folder is taken as it is;
+    # one whose dt collapsed is stopped at the time limit and counts as failed.
+    summary_file = os.path.join(folder, "summary.json")
+    if os.path.exists(summary_file):
+        with open(summary_file) as f:
+            summary = json.load(f)
+    else:
+        summary = run_scene(binary, folder,
+                            [f"asperity pair/seed size={SEED}",
+                             "asperity pair/top displacement=2.4", "time/end time=600",
+                             f"contact/alpha stab={alpha}",
+                             f"discretisation/element={element}", f"transfer/method={transfer}"],
+                            time_limit=time_limit)
     penetration = 0.0
     for name in glob.glob(os.path.join(folder, "contact-elements-*.csv")):
         with open(name) as f:
