@@ -227,38 +227,7 @@ namespace surfin
       }
       prm.leave_subsection();
 
-      prm.enter_subsection("output");
-      {
-        prm.declare_entry("directory",
-                          "output",
-                          Patterns::Anything(),
-                          "Folder of the results (created if missing).");
-        prm.declare_entry("vtu every",
-                          "1",
-                          Patterns::Integer(0),
-                          "Write the VTU files at every n-th output time (0: "
-                          "none).");
-        prm.declare_entry("print timing",
-                          "true",
-                          Patterns::Bool(),
-                          "Print the ETA and the timing summary (off in "
-                          "tests, whose output must not depend on the "
-                          "machine).");
-      }
-      prm.leave_subsection();
-
-      prm.enter_subsection("restart");
-      {
-        prm.declare_entry("resume",
-                          "false",
-                          Patterns::Bool(),
-                          "Continue from restart.bin in the output folder.");
-        prm.declare_entry("every",
-                          "1",
-                          Patterns::Integer(1),
-                          "Write restart.bin at every n-th output time.");
-      }
-      prm.leave_subsection();
+      solid::RunOutputParameters::declare_parameters(prm);
     }
 
 
@@ -362,15 +331,7 @@ namespace surfin
         stopped_speed       = get_positive_double(prm, "stopped speed");
         solidified_fraction = get_positive_double(prm, "solidified fraction");
       });
-      in_subsection(prm, "output", [&]() {
-        output_directory = prm.get("directory");
-        vtu_every        = prm.get_integer("vtu every");
-        print_timing     = prm.get_bool("print timing");
-      });
-      in_subsection(prm, "restart", [&]() {
-        resume        = prm.get_bool("resume");
-        restart_every = prm.get_integer("every");
-      });
+      solid::RunOutputParameters::parse_parameters(prm);
     }
 
     double

@@ -3,8 +3,8 @@
 #include <surfin/base/interrupt.h>
 #include <surfin/deposition/deposition_pfem.h>
 #include <surfin/solid/element_kernel.h>
+#include <surfin/solid/time_loop.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -89,31 +89,25 @@ namespace surfin
     {
       write_used_parameters(prm, parameters.output_directory);
       const std::string csv_file = parameters.output_directory + "/history.csv";
-      if (parameters.resume)
-        {
-          read_restart();
-          std::cout << "Resuming at t = " << state->time << " (step "
-                    << state->step << ")" << std::endl;
-        }
-      else
-        {
+      solid::start_run(
+        state,
+        parameters,
+        csv_header,
+        [&]() { read_restart(); },
+        [&]() {
           create_initial_state();
-          state->csv_rows = csv_header;
           if (parameters.vtu_every > 0)
             write_vtu();
-        }
-      std::ofstream(csv_file) << state->csv_rows;
+        });
       std::cout << "ded_deposition: " << state->cloud.size() << " points, "
                 << state->mesh.cells.size() << " elements, " << n_dofs
                 << " unknowns" << std::endl;
 
-      const auto        wall_start = std::chrono::steady_clock::now();
-      const double      end        = parameters.end_time;
-      const double      eps        = 1e-12 * end;
-      State             good       = *state;
-      unsigned int      steps_done = 0;
-      DepositionSummary summary;
-      const auto        summarise = [&](const std::string &stop_reason) {
+      const double        end = parameters.end_time;
+      const double        eps = 1e-12 * end;
+      solid::LoopProgress progress;
+      DepositionSummary   summary;
+      const auto          summarise = [&](const std::string &stop_reason) {
         summary                     = state->results;
         summary.final_time          = state->time;
         summary.n_steps             = state->step;
@@ -121,194 +115,137 @@ namespace surfin
         summary.n_newton_iterations = state->n_newton;
         summary.completed           = state->time >= end - eps;
         summary.stop_reason         = stop_reason;
-        summary.steps_this_run      = steps_done;
-        summary.loop_wall_time =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                        wall_start)
-            .count();
+        summary.steps_this_run      = progress.steps_done;
+        summary.loop_wall_time      = progress.wall_time();
         write_summary(summary);
       };
 
-      const base::InterruptHandler interrupt_handler;
-      while (state->time < end - eps)
-        {
-          if (const int signal = base::InterruptHandler::received())
-            {
+      // One step: solve the coupled u-theta system, accept it (move the
+      // points), remesh (connection zone, point insertion and removal,
+      // transfer), and record what it reached.
+      solid::TimeLoopStages stages;
+      stages.advance = [&](const double target, const double dt) {
+        const unsigned int iterations = solve_step(target, dt);
+        accept_step(dt);
+        const RemeshStatistics remeshed  = remesh();
+        const unsigned int     n_changed = remeshed.n_changed_cells;
+
+        State &s = *state;
+        s.time   = target;
+        s.step += 1;
+        s.n_newton += iterations;
+        if (iterations <= parameters.easy_newton_iterations)
+          s.dt = std::min(2.0 * dt, parameters.maximum_time_step);
+
+        // What the step reached.
+        const auto melt_fraction   = nodal_melt_fraction();
+        double     min_temperature = 1e300, max_temperature = -1e300,
+               max_melt = 0.0, max_speed = 0.0, half_width = 0.0, height = 0.0;
+        const bool bead_is_stream = scene->has_connection_zone();
+        for (unsigned int p = 0; p < s.cloud.size(); ++p)
+          {
+            min_temperature = std::min(min_temperature, s.cloud.temperature[p]);
+            max_temperature = std::max(max_temperature, s.cloud.temperature[p]);
+            max_melt        = std::max(max_melt, melt_fraction[p]);
+            max_speed       = std::max(max_speed, s.cloud.velocity[p].norm());
+            if (!bead_is_stream || s.cloud.group[p] == remeshing::stream_group)
+              {
+                half_width = std::max(half_width, s.cloud.X[p][0]);
+                height     = std::max(height, s.cloud.X[p][1]);
+              }
+          }
+        auto &r = s.results;
+        if (max_temperature > r.peak_temperature)
+          {
+            r.peak_temperature      = max_temperature;
+            r.peak_temperature_time = s.time;
+          }
+        r.peak_melt_fraction = std::max(r.peak_melt_fraction, max_melt);
+        r.bead_half_width    = half_width;
+        r.bead_height        = height;
+        const auto mass      = group_masses();
+        r.stream_mass        = mass[1];
+        r.connection_mass    = mass[2];
+        r.internal_energy    = internal_energy();
+        if (scene->has_connection_zone())
+          r.wetting_angle = bead_wetting_angle();
+        if (max_speed > parameters.stopped_speed)
+          s.has_moved = true;
+        if (s.has_moved && r.deposition_end_time < 0 &&
+            max_speed <= parameters.stopped_speed)
+          r.deposition_end_time = s.time;
+        if (max_melt > 0.5)
+          s.has_melted = true;
+        if (s.has_melted && r.solidification_end_time < 0 &&
+            max_melt < parameters.solidified_fraction)
+          {
+            r.solidification_end_time           = s.time;
+            r.temperature_at_solidification_end = max_temperature;
+          }
+
+        std::ostringstream row;
+        row << std::setprecision(10) << s.step << ',' << s.time << ',' << dt
+            << ',' << iterations << ',' << s.mesh.cells.size() << ','
+            << n_changed << ',' << s.cloud.size() << ',' << s.n_rollbacks << ','
+            << min_temperature << ',' << max_temperature << ',' << max_melt
+            << ',' << max_speed << ',' << half_width << ',' << height << ','
+            << r.wetting_angle << ',' << remeshed.n_inserted << ','
+            << remeshed.n_removed << ',' << r.stream_mass << ','
+            << r.connection_mass << ',' << r.internal_energy << ','
+            << r.external_heat << ',' << r.surface_heat_loss << ','
+            << r.sink_heat << '\n';
+        s.csv_rows += row.str();
+        std::ofstream(csv_file, std::ios::app) << row.str();
+
+        if (std::abs(s.time - s.next_output_time) <= eps)
+          {
+            ++s.output_index;
+            s.next_output_time = std::min(
+              s.next_output_time + parameters.output_interval_at(s.time), end);
+            if (parameters.vtu_every > 0 &&
+                s.output_index % parameters.vtu_every == 0)
+              write_vtu();
+            if (s.output_index % parameters.restart_every == 0)
               write_restart();
-              summarise(base::signal_name(signal));
-              throw base::Interrupted(
-                signal,
-                "stopped by " + base::signal_name(signal) + " after step " +
-                  std::to_string(state->step) +
-                  "; the restart file and summary.json are in " +
-                  parameters.output_directory +
-                  ", resume with --set \"restart/resume=true\"");
-            }
-          if (parameters.stop_after_steps > 0 &&
-              steps_done == parameters.stop_after_steps)
-            {
-              write_restart();
-              std::cout << "Stopping after " << steps_done
-                        << " steps as asked; resume with restart/resume = "
-                           "true"
-                        << std::endl;
-              break;
-            }
-          const double target =
-            std::min(state->time + state->dt, state->next_output_time);
-          const double dt = target - state->time;
-          try
-            {
-              const unsigned int iterations = solve_step(target, dt);
-              accept_step(dt);
-              const RemeshStatistics remeshed  = remesh();
-              const unsigned int     n_changed = remeshed.n_changed_cells;
+          }
 
-              State &s = *state;
-              s.time   = target;
-              s.step += 1;
-              s.n_newton += iterations;
-              if (iterations <= parameters.easy_newton_iterations)
-                s.dt = std::min(2.0 * dt, parameters.maximum_time_step);
-
-              // What the step reached.
-              const auto melt_fraction   = nodal_melt_fraction();
-              double     min_temperature = 1e300, max_temperature = -1e300,
-                     max_melt = 0.0, max_speed = 0.0, half_width = 0.0,
-                     height             = 0.0;
-              const bool bead_is_stream = scene->has_connection_zone();
-              for (unsigned int p = 0; p < s.cloud.size(); ++p)
-                {
-                  min_temperature =
-                    std::min(min_temperature, s.cloud.temperature[p]);
-                  max_temperature =
-                    std::max(max_temperature, s.cloud.temperature[p]);
-                  max_melt  = std::max(max_melt, melt_fraction[p]);
-                  max_speed = std::max(max_speed, s.cloud.velocity[p].norm());
-                  if (!bead_is_stream ||
-                      s.cloud.group[p] == remeshing::stream_group)
-                    {
-                      half_width = std::max(half_width, s.cloud.X[p][0]);
-                      height     = std::max(height, s.cloud.X[p][1]);
-                    }
-                }
-              auto &r = s.results;
-              if (max_temperature > r.peak_temperature)
-                {
-                  r.peak_temperature      = max_temperature;
-                  r.peak_temperature_time = s.time;
-                }
-              r.peak_melt_fraction = std::max(r.peak_melt_fraction, max_melt);
-              r.bead_half_width    = half_width;
-              r.bead_height        = height;
-              const auto mass      = group_masses();
-              r.stream_mass        = mass[1];
-              r.connection_mass    = mass[2];
-              r.internal_energy    = internal_energy();
-              if (scene->has_connection_zone())
-                r.wetting_angle = bead_wetting_angle();
-              if (max_speed > parameters.stopped_speed)
-                s.has_moved = true;
-              if (s.has_moved && r.deposition_end_time < 0 &&
-                  max_speed <= parameters.stopped_speed)
-                r.deposition_end_time = s.time;
-              if (max_melt > 0.5)
-                s.has_melted = true;
-              if (s.has_melted && r.solidification_end_time < 0 &&
-                  max_melt < parameters.solidified_fraction)
-                {
-                  r.solidification_end_time           = s.time;
-                  r.temperature_at_solidification_end = max_temperature;
-                }
-
-              std::ostringstream row;
-              row << std::setprecision(10) << s.step << ',' << s.time << ','
-                  << dt << ',' << iterations << ',' << s.mesh.cells.size()
-                  << ',' << n_changed << ',' << s.cloud.size() << ','
-                  << s.n_rollbacks << ',' << min_temperature << ','
-                  << max_temperature << ',' << max_melt << ',' << max_speed
-                  << ',' << half_width << ',' << height << ','
-                  << r.wetting_angle << ',' << remeshed.n_inserted << ','
-                  << remeshed.n_removed << ',' << r.stream_mass << ','
-                  << r.connection_mass << ',' << r.internal_energy << ','
-                  << r.external_heat << ',' << r.surface_heat_loss << ','
-                  << r.sink_heat << '\n';
-              s.csv_rows += row.str();
-              std::ofstream(csv_file, std::ios::app) << row.str();
-
-              if (std::abs(s.time - s.next_output_time) <= eps)
-                {
-                  ++s.output_index;
-                  s.next_output_time =
-                    std::min(s.next_output_time +
-                               parameters.output_interval_at(s.time),
-                             end);
-                  if (parameters.vtu_every > 0 &&
-                      s.output_index % parameters.vtu_every == 0)
-                    write_vtu();
-                  if (s.output_index % parameters.restart_every == 0)
-                    write_restart();
-                }
-
-              std::cout << "step " << std::setw(5) << s.step
-                        << "  t = " << std::scientific << std::setprecision(4)
-                        << s.time << "  dt = " << std::setprecision(3) << dt
-                        << std::defaultfloat << "  newton " << std::setw(2)
-                        << iterations << "  elements " << s.mesh.cells.size()
-                        << "  changed " << n_changed;
-              if (parameters.point_adaptivity.enable)
-                std::cout << "  points +" << remeshed.n_inserted << " -"
-                          << remeshed.n_removed;
-              std::cout << std::setprecision(5)
-                        << "  max T = " << max_temperature
-                        << "  max melt = " << max_melt
-                        << "  max |v| = " << max_speed;
-              if (parameters.print_timing)
-                {
-                  const double elapsed =
-                    std::chrono::duration<double>(
-                      std::chrono::steady_clock::now() - wall_start)
-                      .count();
-                  // dt grows by orders of magnitude here (the impact
-                  // against the cooling): the ETA takes the mean wall time
-                  // of the steps so far times the fewest steps still
-                  // needed, not the pace per simulated time.
-                  const unsigned int remaining =
-                    parameters.steps_to_end(s.time, s.dt, s.next_output_time);
-                  std::cout
-                    << "  " << std::fixed << std::setprecision(1)
-                    << 100.0 * s.time / end << "%  ETA "
-                    << format_duration(elapsed * remaining / (steps_done + 1))
-                    << std::defaultfloat;
-                }
-              std::cout << std::endl;
-              good = *state;
-              ++steps_done;
-            }
-          catch (const solid::StepFailure &failure)
-            {
-              *state    = good;
-              state->dt = dt / 2.0;
-              ++state->n_rollbacks;
-              good = *state;
-              setup_system();
-              std::cout << std::defaultfloat << std::setprecision(8)
-                        << "step at t = " << target << " failed ("
-                        << failure.what()
-                        << "); retrying from t = " << state->time
-                        << " with dt = " << state->dt << std::endl;
-              if (state->dt < parameters.minimum_time_step)
-                {
-                  summarise("time step below the minimum");
-                  throw std::runtime_error(
-                    "the time step fell below the minimum time step " +
-                    std::to_string(parameters.minimum_time_step) +
-                    " at t = " + std::to_string(state->time) +
-                    "; the last output and the restart file in " +
-                    parameters.output_directory + " are kept");
-                }
-            }
-        }
+        solid::print_step_line(std::cout,
+                               s.step,
+                               s.time,
+                               dt,
+                               iterations,
+                               s.mesh.cells.size(),
+                               n_changed,
+                               parameters.point_adaptivity.enable,
+                               remeshed.n_inserted,
+                               remeshed.n_removed);
+        std::cout << std::setprecision(5) << "  max T = " << max_temperature
+                  << "  max melt = " << max_melt << "  max |v| = " << max_speed;
+        if (parameters.print_timing)
+          {
+            const double elapsed = progress.wall_time();
+            // dt grows by orders of magnitude here (the impact
+            // against the cooling): the ETA takes the mean wall time
+            // of the steps so far times the fewest steps still
+            // needed, not the pace per simulated time.
+            const unsigned int remaining =
+              parameters.steps_to_end(s.time, s.dt, s.next_output_time);
+            solid::print_eta(std::cout,
+                             100.0 * s.time / end,
+                             elapsed * remaining / (progress.steps_done + 1));
+          }
+        std::cout << std::endl;
+      };
+      stages.prepare_retry = [&]() { setup_system(); };
+      stages.write_restart = [&]() { write_restart(); };
+      stages.summarise     = summarise;
+      solid::run_time_loop(state,
+                           {end,
+                            parameters.minimum_time_step,
+                            parameters.stop_after_steps,
+                            parameters.output_directory},
+                           stages,
+                           progress);
 
       summarise(state->time >= end - eps ? "end time reached"
                                          : "stop after steps");

@@ -141,14 +141,14 @@ namespace surfin
           settings.stabilisation_over_shear =
             parameters.element == ElementType::p1p1
               ? parameters.stabilisation_factor_of(b) /
-                  material.moduli.shear_modulus
+                  material.moduli().shear_modulus
               : 0.0;
           settings.density    = parameters.density;
           settings.inertia    = parameters.inertia;
           settings.body_force = parameters.body_force;
           kernels[b]          = std::make_unique<ElementKernel>(settings);
-          const double K      = material.moduli.bulk_modulus;
-          const double G      = material.moduli.shear_modulus;
+          const double K      = material.moduli().bulk_modulus;
+          const double G      = material.moduli().shear_modulus;
           E_min               = std::min(E_min, 9.0 * K * G / (3.0 * K + G));
         }
       // E_min of (4.41).
@@ -916,7 +916,7 @@ namespace surfin
     double
     PFEMSolid::phi_weight() const
     {
-      return parameters.material.moduli.bulk_modulus;
+      return parameters.material.moduli().bulk_modulus;
     }
 
 

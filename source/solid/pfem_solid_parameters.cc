@@ -237,40 +237,7 @@ namespace surfin
 
       ContactParameters::declare_parameters(prm);
 
-      prm.enter_subsection("output");
-      {
-        prm.declare_entry("directory",
-                          "output",
-                          Patterns::Anything(),
-                          "Folder for all results; created if missing.");
-        prm.declare_entry("vtu every",
-                          "1",
-                          Patterns::Integer(0),
-                          "Write a VTU file every this many output steps "
-                          "(0: none).");
-        prm.declare_entry("print timing",
-                          "true",
-                          Patterns::Bool(),
-                          "Print the ETA and the timing summary (off in "
-                          "tests, where output must be deterministic).");
-      }
-      prm.leave_subsection();
-
-      prm.enter_subsection("restart");
-      prm.declare_entry("resume",
-                        "false",
-                        Patterns::Bool(),
-                        "Continue from the restart file in the output folder.");
-      prm.declare_entry(
-        "every",
-        "1",
-        Patterns::Integer(1),
-        "Write the restart file every this many output steps (and when the "
-        "run stops after 'time/stop after steps' or on SIGINT/SIGTERM). A "
-        "run resumed from any of them repeats the uninterrupted run bit for "
-        "bit: the scheduled files are written where the run forgets its "
-        "reused LU factors anyway, the others hold them.");
-      prm.leave_subsection();
+      RunOutputParameters::declare_parameters(prm);
     }
 
 
@@ -286,7 +253,7 @@ namespace surfin
     {
       return stabilisation_factor > 0.0
                ? stabilisation_factor
-               : material_of(body).moduli.bulk_modulus / 10.0;
+               : material_of(body).moduli().bulk_modulus / 10.0;
     }
 
 
@@ -406,16 +373,7 @@ namespace surfin
                         "discretisation/method = PFEM (TRI6 FEM is total "
                         "Lagrangian on the initial mesh)");
 
-      in_subsection(prm, "output", [&]() {
-        output_directory = prm.get("directory");
-        vtu_every        = prm.get_integer("vtu every");
-        print_timing     = prm.get_bool("print timing");
-      });
-
-      in_subsection(prm, "restart", [&]() {
-        resume        = prm.get_bool("resume");
-        restart_every = prm.get_integer("every");
-      });
+      RunOutputParameters::parse_parameters(prm);
     }
   } // namespace solid
 } // namespace surfin

@@ -2,9 +2,9 @@
 #include <surfin/base/binary_io.h>
 #include <surfin/base/interrupt.h>
 #include <surfin/solid/pfem_solid.h>
+#include <surfin/solid/time_loop.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -49,21 +49,16 @@ namespace surfin
     {
       write_used_parameters(prm, parameters.output_directory);
       const std::string csv_file = parameters.output_directory + "/history.csv";
-
-      if (parameters.resume)
-        {
-          read_restart();
-          std::cout << "Resuming at t = " << state->time << " (step "
-                    << state->step << ")" << std::endl;
-        }
-      else
-        {
+      start_run(
+        state,
+        parameters,
+        csv_header,
+        [&]() { read_restart(); },
+        [&]() {
           create_initial_state();
-          state->csv_rows = csv_header;
           if (parameters.vtu_every > 0)
             write_vtu(state->output_index);
-        }
-      std::ofstream(csv_file) << state->csv_rows;
+        });
 
       std::cout << "asperity_shearing: "
                 << element_type_name(parameters.element)
@@ -76,13 +71,11 @@ namespace surfin
       // than bodies.
       const unsigned int bodies = n_bodies(state->cloud);
 
-      const auto   wall_start = std::chrono::steady_clock::now();
       const double start_time = state->time;
       const double end        = parameters.end_time;
       const double eps        = 1e-12 * end;
-      State        good       = *state;
+      LoopProgress progress;
       RunSummary   summary;
-      unsigned int steps_done = 0;
       // The summary of the state reached, written to summary.json.
       const auto summarise = [&](const std::string &stop_reason) {
         summary.final_time             = state->time;
@@ -99,206 +92,161 @@ namespace surfin
         summary.event_steps            = state->event_steps;
         summary.event_times            = state->event_times;
         summary.n_parts        = remeshing::n_connected_parts(state->mesh);
-        summary.steps_this_run = steps_done;
-        summary.loop_wall_time =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                        wall_start)
-            .count();
+        summary.steps_this_run = progress.steps_done;
+        summary.loop_wall_time = progress.wall_time();
         write_summary(summary);
       };
 
-      // SIGINT and SIGTERM stop the run between steps.
-      const base::InterruptHandler interrupt_handler;
-      while (state->time < end - eps)
-        {
-          if (const int signal = base::InterruptHandler::received())
-            {
-              write_restart(true);
-              summarise(base::signal_name(signal));
-              std::ostringstream message;
-              message << "stopped by " << base::signal_name(signal)
-                      << " after step " << state->step
-                      << " (t = " << state->time << "); the restart file and "
-                      << "summary.json are in " << parameters.output_directory
-                      << ", resume with --set \"restart/resume=true\"";
-              throw base::Interrupted(signal, message.str());
-            }
-          if (parameters.stop_after_steps > 0 &&
-              steps_done == parameters.stop_after_steps)
-            {
-              write_restart(true);
-              std::cout << "Stopping after " << steps_done
-                        << " steps as asked; resume with restart/resume = "
-                           "true"
-                        << std::endl;
-              break;
-            }
-          const double target =
-            std::min(state->time + state->dt, state->next_output_time);
-          const double dt = target - state->time;
-          try
-            {
-              const unsigned int iterations = solve_step(target, dt);
-              if (contact)
-                {
-                  contact_statistics = contact->statistics();
-                  // Before the contact mesh of the next step replaces this
-                  // one's.
-                  if (std::abs(target - state->next_output_time) <= eps)
-                    write_contact(state->output_index + 1);
-                }
-              const double reaction   = reaction_force(1);
-              const double reaction_x = reaction_force(0);
-              const double monitor    = monitor_displacement();
-              accept_step(dt);
-              const RemeshStatistics remeshed =
-                moves_mesh() ? remesh() : RemeshStatistics();
-              const unsigned int n_changed = remeshed.n_changed_cells;
-              if (remeshed.n_left_cells > 0)
-                std::cout << "a part of " << remeshed.n_left_cells
-                          << " cells has left the cut-out at t = " << target
-                          << " and is removed" << std::endl;
+      // One step of the PFEM (section 4.3), in order:
+      // 1. solve it on the mesh of its start (Newton, solve_step);
+      // 2. accept it: move the points, keep the history (accept_step);
+      // 3. remesh: point insertion and removal, the CDT and alpha shape of
+      //    each body, the transfer of the state (remesh);
+      // 4. record it: events, history.csv, the next time step, the output
+      //    and the progress line.
+      TimeLoopStages stages;
+      stages.advance = [&](const double target, const double dt) {
+        // 1. Solve.
+        const unsigned int iterations = solve_step(target, dt);
+        if (contact)
+          {
+            contact_statistics = contact->statistics();
+            // Before the contact mesh of the next step replaces this
+            // one's.
+            if (std::abs(target - state->next_output_time) <= eps)
+              write_contact(state->output_index + 1);
+          }
+        const double reaction   = reaction_force(1);
+        const double reaction_x = reaction_force(0);
+        const double monitor    = monitor_displacement();
+        // 2. Accept.
+        accept_step(dt);
+        // 3. Remesh.
+        const RemeshStatistics remeshed =
+          moves_mesh() ? remesh() : RemeshStatistics();
+        const unsigned int n_changed = remeshed.n_changed_cells;
+        if (remeshed.n_left_cells > 0)
+          std::cout << "a part of " << remeshed.n_left_cells
+                    << " cells has left the cut-out at t = " << target
+                    << " and is removed" << std::endl;
 
-              State &s = *state;
-              s.time   = target;
-              s.step += 1;
-              s.n_newton += iterations;
-              s.n_contact_corrections += contact_statistics.n_corrected;
-              s.reaction_force   = reaction;
-              s.reaction_force_x = reaction_x;
-              s.monitor_uy       = monitor;
-              // Each event is looked for until it happened (the parts
-              // cost a pass over the cells).
-              const auto happened = [&](const unsigned int event) {
-                switch (event)
-                  {
-                    case 0:
-                      return contact && contact_statistics.n_active > 0;
-                    case 1:
-                      return remeshed.n_separated_cells > 0;
-                    case 2:
-                      // A part of at least 1 % of the cells: a few cells
-                      // cut off at a crack are no separated chip.
-                      return remeshing::n_connected_parts(
-                               s.mesh, s.mesh.cells.size() / 100 + 1) > bodies;
-                    default:
-                      return contact &&
-                             contact_statistics.n_active_self_contact > 0;
-                  }
-              };
-              for (unsigned int e = 0; e < RunSummary::event_names.size(); ++e)
-                if (s.event_steps[e] == 0 && happened(e))
-                  {
-                    s.event_steps[e] = s.step;
-                    s.event_times[e] = s.time;
-                    std::cout << std::defaultfloat << std::setprecision(8)
-                              << RunSummary::event_names[e] << " at step "
-                              << s.step << ", t = " << s.time << std::endl;
-                  }
-              std::ostringstream row;
-              row << std::setprecision(12) << s.step << ',' << s.time << ','
-                  << load_factor(s.time) << ',' << reaction << ',' << monitor
-                  << ',' << iterations << ',' << dt << ','
-                  << s.mesh.cells.size() << ',' << n_changed << ','
-                  << s.n_rollbacks << ',' << s.cloud.size() << ','
-                  << remeshed.n_inserted << ',' << remeshed.n_removed << ','
-                  << reaction_x << '\n';
-              s.csv_rows += row.str();
-              std::ofstream(csv_file, std::ios::app) << row.str();
-
-              s.n_easy_steps = iterations < 6 ? s.n_easy_steps + 1 : 0;
-              if (parameters.growth_after_easy_steps > 0 &&
-                  s.n_easy_steps >= parameters.growth_after_easy_steps &&
-                  s.dt < parameters.output_interval)
-                {
-                  s.dt = std::min(2.0 * s.dt, parameters.output_interval);
-                  s.n_easy_steps = 0;
-                }
-              const bool at_output =
-                std::abs(s.time - s.next_output_time) <= eps;
-              if (at_output)
-                {
-                  ++s.output_index;
-                  s.next_output_time =
-                    std::min(s.next_output_time + parameters.output_interval,
-                             end);
-                  if (iterations < 6 && s.dt < parameters.output_interval)
-                    s.dt = std::min(2.0 * s.dt, parameters.output_interval);
-                  if (parameters.vtu_every > 0 &&
-                      s.output_index % parameters.vtu_every == 0)
-                    write_vtu(s.output_index);
-                  if (s.output_index % parameters.restart_every == 0)
-                    {
-                      // Without the solver history, which the run then
-                      // forgets too: the refreshed factors pay for
-                      // themselves (doc/benchmarks.md), and the file stays
-                      // small.
-                      write_restart(false);
-                      forget_solver_history();
-                    }
-                }
-
-              std::cout << "step " << std::setw(5) << s.step
-                        << "  t = " << std::scientific << std::setprecision(4)
-                        << s.time << "  dt = " << std::setprecision(3) << dt
-                        << std::defaultfloat << "  newton " << std::setw(2)
-                        << iterations << "  elements " << s.mesh.cells.size()
-                        << "  changed " << n_changed;
-              if (parameters.point_adaptivity.enable)
-                std::cout << "  points +" << remeshed.n_inserted << " -"
-                          << remeshed.n_removed;
-              if (contact)
-                std::cout << "  contact " << contact_statistics.n_active << "/"
-                          << contact_statistics.n_elements
-                          << "  F_x = " << std::setprecision(6) << reaction_x;
-              std::cout << "  F_y = " << std::setprecision(6) << reaction
-                        << "  u_y = " << monitor;
-              if (parameters.print_timing)
-                {
-                  const double elapsed =
-                    std::chrono::duration<double>(
-                      std::chrono::steady_clock::now() - wall_start)
-                      .count();
-                  const double done =
-                    (s.time - start_time) / (end - start_time);
-                  std::cout << "  " << std::fixed << std::setprecision(1)
-                            << 100.0 * s.time / end << "%  ETA "
-                            << format_duration(elapsed * (1.0 - done) /
-                                               std::max(done, 1e-12))
-                            << std::defaultfloat;
-                }
-              std::cout << std::endl;
-              good = *state;
-              ++steps_done;
-            }
-          catch (const StepFailure &failure)
+        // 4. Record.
+        State &s = *state;
+        s.time   = target;
+        s.step += 1;
+        s.n_newton += iterations;
+        s.n_contact_corrections += contact_statistics.n_corrected;
+        s.reaction_force   = reaction;
+        s.reaction_force_x = reaction_x;
+        s.monitor_uy       = monitor;
+        // Each event is looked for until it happened (the parts
+        // cost a pass over the cells).
+        const auto happened = [&](const unsigned int event) {
+          switch (event)
             {
-              *state              = good;
-              state->dt           = dt / 2.0;
-              state->n_easy_steps = 0;
-              ++state->n_rollbacks;
-              good = *state;
-              setup_system();
-              forget_solver_history();
-              // The step line leaves the stream at a fixed precision of 1.
+              case 0:
+                return contact && contact_statistics.n_active > 0;
+              case 1:
+                return remeshed.n_separated_cells > 0;
+              case 2:
+                // A part of at least 1 % of the cells: a few cells
+                // cut off at a crack are no separated chip.
+                return remeshing::n_connected_parts(s.mesh,
+                                                    s.mesh.cells.size() / 100 +
+                                                      1) > bodies;
+              default:
+                return contact && contact_statistics.n_active_self_contact > 0;
+            }
+        };
+        for (unsigned int e = 0; e < RunSummary::event_names.size(); ++e)
+          if (s.event_steps[e] == 0 && happened(e))
+            {
+              s.event_steps[e] = s.step;
+              s.event_times[e] = s.time;
               std::cout << std::defaultfloat << std::setprecision(8)
-                        << "step at t = " << target << " failed ("
-                        << failure.what()
-                        << "); retrying from t = " << state->time
-                        << " with dt = " << state->dt << std::endl;
-              if (state->dt < parameters.minimum_time_step)
-                {
-                  summarise("time step below the minimum");
-                  throw std::runtime_error(
-                    "the time step fell below the minimum time step " +
-                    std::to_string(parameters.minimum_time_step) +
-                    " at t = " + std::to_string(state->time) +
-                    "; the last output and the "
-                    "restart file in " +
-                    parameters.output_directory + " are kept");
-                }
+                        << RunSummary::event_names[e] << " at step " << s.step
+                        << ", t = " << s.time << std::endl;
             }
-        }
+        std::ostringstream row;
+        row << std::setprecision(12) << s.step << ',' << s.time << ','
+            << load_factor(s.time) << ',' << reaction << ',' << monitor << ','
+            << iterations << ',' << dt << ',' << s.mesh.cells.size() << ','
+            << n_changed << ',' << s.n_rollbacks << ',' << s.cloud.size() << ','
+            << remeshed.n_inserted << ',' << remeshed.n_removed << ','
+            << reaction_x << '\n';
+        s.csv_rows += row.str();
+        std::ofstream(csv_file, std::ios::app) << row.str();
+
+        s.n_easy_steps = iterations < 6 ? s.n_easy_steps + 1 : 0;
+        if (parameters.growth_after_easy_steps > 0 &&
+            s.n_easy_steps >= parameters.growth_after_easy_steps &&
+            s.dt < parameters.output_interval)
+          {
+            s.dt           = std::min(2.0 * s.dt, parameters.output_interval);
+            s.n_easy_steps = 0;
+          }
+        const bool at_output = std::abs(s.time - s.next_output_time) <= eps;
+        if (at_output)
+          {
+            ++s.output_index;
+            s.next_output_time =
+              std::min(s.next_output_time + parameters.output_interval, end);
+            if (iterations < 6 && s.dt < parameters.output_interval)
+              s.dt = std::min(2.0 * s.dt, parameters.output_interval);
+            if (parameters.vtu_every > 0 &&
+                s.output_index % parameters.vtu_every == 0)
+              write_vtu(s.output_index);
+            if (s.output_index % parameters.restart_every == 0)
+              {
+                // Without the solver history, which the run then
+                // forgets too: the refreshed factors pay for
+                // themselves (doc/benchmarks.md), and the file stays
+                // small.
+                write_restart(false);
+                forget_solver_history();
+              }
+          }
+
+        print_step_line(std::cout,
+                        s.step,
+                        s.time,
+                        dt,
+                        iterations,
+                        s.mesh.cells.size(),
+                        n_changed,
+                        parameters.point_adaptivity.enable,
+                        remeshed.n_inserted,
+                        remeshed.n_removed);
+        if (contact)
+          std::cout << "  contact " << contact_statistics.n_active << "/"
+                    << contact_statistics.n_elements
+                    << "  F_x = " << std::setprecision(6) << reaction_x;
+        std::cout << "  F_y = " << std::setprecision(6) << reaction
+                  << "  u_y = " << monitor;
+        if (parameters.print_timing)
+          {
+            const double elapsed = progress.wall_time();
+            const double done    = (s.time - start_time) / (end - start_time);
+            print_eta(std::cout,
+                      100.0 * s.time / end,
+                      elapsed * (1.0 - done) / std::max(done, 1e-12));
+          }
+        std::cout << std::endl;
+      };
+      stages.prepare_retry = [&]() {
+        state->n_easy_steps = 0;
+        setup_system();
+        forget_solver_history();
+      };
+      stages.write_restart = [&]() { write_restart(true); };
+      stages.summarise     = summarise;
+      run_time_loop(state,
+                    {end,
+                     parameters.minimum_time_step,
+                     parameters.stop_after_steps,
+                     parameters.output_directory},
+                    stages,
+                    progress);
 
       summarise(state->time >= end - eps ? "end time reached"
                                          : "stop after steps");

@@ -103,7 +103,7 @@ namespace surfin
         std::make_unique<materials::SolidMaterial>(parameters.material);
       element = std::make_unique<solid::FBarElement<dim>>(*material);
       const double penalty = parameters.penalty_factor *
-                             youngs_modulus(parameters.material.moduli) /
+                             youngs_modulus(parameters.material.moduli()) /
                              parameters.element_size;
       contact = std::make_unique<RigidSurfaceContact<dim>>(*tool_surface,
                                                            parameters.friction,

@@ -1,6 +1,8 @@
 #include <surfin/base/input_error.h>
 #include <surfin/wear/wear_runover.h>
 
+#include <cmath>
+
 namespace surfin
 {
   namespace wear
@@ -293,9 +295,10 @@ namespace surfin
         });
         const double lambda = tool.period_x();
         rezoning_strain     = prm.get_double("rezoning strain");
-        // A Neo-Hooke sheet stays elastic and does not distort; its
-        // law has no intermediate configuration to carry a rezone.
-        if (material.model != "J2 plasticity")
+        // A sheet without plastic history stays elastic and does not
+        // distort; its law has no intermediate configuration to carry a
+        // rezone.
+        if (!material.law->has_history())
           rezoning_strain = 0.0;
         require_parameter(
           lambda / (contact_element_factor * element_size) >= 4.0 - 1e-12,
@@ -309,9 +312,10 @@ namespace surfin
       });
       // k_f from the initial yield stress of the sheet's hardening law
       // (Swift: K_s eps_0^n).
-      const double yield_stress = material.model == "J2 plasticity"
-                                    ? material.hardening.yield_stress(0.0)
-                                    : 0.0;
+      const double yield_stress =
+        std::isfinite(material.law->initial_yield_stress())
+          ? material.law->initial_yield_stress()
+          : 0.0;
       in_subsection(prm, "contact", [&]() {
         friction.parse_parameters(prm, yield_stress);
         require_parameter(friction.type ==

@@ -97,9 +97,9 @@ namespace
     ElementSettings settings;
     settings.type = type;
     surfin::materials::SolidMaterialParameters material;
-    material.moduli.shear_modulus = 1.0e6;
-    material.moduli.bulk_modulus  = 2.0 / 3.0 * 1.0e6;
-    settings.material             = surfin::materials::SolidMaterial(material);
+    material.law = std::make_shared<surfin::materials::NeoHookeLaw>(
+      surfin::materials::ElasticModuli{2.0 / 3.0 * 1.0e6, 1.0e6});
+    settings.material = surfin::materials::SolidMaterial(material);
     const ElementKernel kernel(settings);
 
     const std::array<Point<2>, 3> X = {

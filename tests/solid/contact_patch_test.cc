@@ -22,8 +22,8 @@ main()
 {
   // The homogeneous state of the law: F = diag(1, s, 1).
   surfin::materials::SolidMaterialParameters material;
-  material.moduli.shear_modulus = 1.0e6;
-  material.moduli.bulk_modulus  = 2.0e6 / 3.0;
+  material.law = std::make_shared<surfin::materials::NeoHookeLaw>(
+    surfin::materials::ElasticModuli{2.0e6 / 3.0, 1.0e6});
   const surfin::materials::SolidMaterial law(material);
   const double                           s = 1.9 / 2.0;
   dealii::Tensor<2, 3>                   F;

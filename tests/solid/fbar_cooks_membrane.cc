@@ -62,16 +62,17 @@ main()
   sparsity.copy_from(dsp);
   dealii::SparseMatrix<double> matrix(sparsity);
 
+  materials::HardeningLaw hardening;
+  hardening.type = materials::HardeningLaw::Type::saturation_linear;
+  hardening.initial_yield_stress = 0.45;
+  hardening.saturation_stress    = 0.715;
+  hardening.saturation_rate      = 16.93;
+  hardening.hardening_modulus    = 0.12924;
   materials::SolidMaterialParameters parameters;
-  parameters.model                = "J2 plasticity";
-  parameters.moduli.bulk_modulus  = 164.206349206349;
-  parameters.moduli.shear_modulus = 80.1937984496124;
-  parameters.elastic_energy       = materials::ElasticEnergy::neo_hooke;
-  parameters.hardening.type = materials::HardeningLaw::Type::saturation_linear;
-  parameters.hardening.initial_yield_stress = 0.45;
-  parameters.hardening.saturation_stress    = 0.715;
-  parameters.hardening.saturation_rate      = 16.93;
-  parameters.hardening.hardening_modulus    = 0.12924;
+  parameters.law = std::make_shared<materials::J2PlasticityLaw>(
+    materials::ElasticModuli{164.206349206349, 80.1937984496124},
+    materials::ElasticEnergy::neo_hooke,
+    hardening);
   const materials::SolidMaterial material(parameters);
   const solid::FBarElement<dim>  element(material);
 

@@ -87,15 +87,15 @@ check(std::ostream                             &out,
 int
 main()
 {
-  std::ofstream                      out("output");
-  materials::SolidMaterialParameters neo_hooke;
-  neo_hooke.moduli.bulk_modulus         = 175000;
-  neo_hooke.moduli.shear_modulus        = 80769.23;
-  materials::SolidMaterialParameters j2 = neo_hooke;
-  j2.model                              = "J2 plasticity";
-  j2.elastic_energy = materials::ElasticEnergy::abaqus_neo_hooke;
-  j2.hardening.initial_yield_stress = 400;
-  j2.hardening.hardening_modulus    = 1000;
+  std::ofstream                  out("output");
+  const materials::ElasticModuli moduli{175000, 80769.23};
+  materials::HardeningLaw        hardening;
+  hardening.initial_yield_stress = 400;
+  hardening.hardening_modulus    = 1000;
+  materials::SolidMaterialParameters neo_hooke, j2;
+  neo_hooke.law = std::make_shared<materials::NeoHookeLaw>(moduli);
+  j2.law        = std::make_shared<materials::J2PlasticityLaw>(
+    moduli, materials::ElasticEnergy::abaqus_neo_hooke, hardening);
   check<2>(out, neo_hooke, "Neo-Hooke", 0.1);
   check<3>(out, neo_hooke, "Neo-Hooke", 0.1);
   check<2>(out, j2, "J2 (3.24)", 0.01);

@@ -10,19 +10,26 @@ namespace test_tools
   inline surfin::materials::SolidMaterialParameters
   tangent_test_material(const bool plastic)
   {
-    surfin::materials::SolidMaterialParameters material;
-    material.moduli.bulk_modulus  = 501.0;
-    material.moduli.shear_modulus = 3.2296;
+    using namespace surfin::materials;
+    ElasticModuli moduli;
+    moduli.bulk_modulus  = 501.0;
+    moduli.shear_modulus = 3.2296;
+    SolidMaterialParameters material;
     if (plastic)
       {
-        material.model = "J2 plasticity";
-        material.hardening.type =
-          surfin::materials::HardeningLaw::Type::saturation_linear;
-        material.hardening.initial_yield_stress = 0.02;
-        material.hardening.saturation_stress    = 0.04;
-        material.hardening.saturation_rate      = 10.0;
-        material.hardening.hardening_modulus    = 0.1;
+        HardeningLaw hardening;
+        hardening.type                 = HardeningLaw::Type::saturation_linear;
+        hardening.initial_yield_stress = 0.02;
+        hardening.saturation_stress    = 0.04;
+        hardening.saturation_rate      = 10.0;
+        hardening.hardening_modulus    = 0.1;
+        material.law =
+          std::make_shared<J2PlasticityLaw>(moduli,
+                                            ElasticEnergy::neo_hooke,
+                                            hardening);
       }
+    else
+      material.law = std::make_shared<NeoHookeLaw>(moduli);
     return material;
   }
 } // namespace test_tools

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace surfin
 {
@@ -59,6 +60,16 @@ namespace surfin
         for (const auto &[name, entry] : entries)
           names += (names.empty() ? "" : "|") + name;
         return names;
+      }
+
+      /// The names in alphabetical order.
+      std::vector<std::string>
+      names() const
+      {
+        std::vector<std::string> list;
+        for (const auto &[name, entry] : entries)
+          list.push_back(name);
+        return list;
       }
 
       /// The default, else the first name.

@@ -17,6 +17,7 @@
 #include <surfin/solid/cell_geometry.h>
 #include <surfin/solid/sparse_lu.h>
 #include <surfin/solid/thermo_mechanical_element.h>
+#include <surfin/solid/time_loop.h>
 #include <surfin/thermal/surface_heat_loss.h>
 #include <surfin/transfer/state_transfer.h>
 
@@ -31,7 +32,7 @@ namespace surfin
   {
     /// Everything a deposition run needs from the .prm, read and checked
     /// before the first step.
-    struct DepositionParameters
+    struct DepositionParameters : solid::RunOutputParameters
     {
       // Model.
       solid::ThermoMechanicalSettings element;
@@ -65,12 +66,6 @@ namespace surfin
       double wetting_chord       = 0.05;
       double stopped_speed       = 1e-3;
       double solidified_fraction = 1e-4;
-      // Output and restart.
-      std::string  output_directory = "output";
-      unsigned int vtu_every        = 1;
-      bool         print_timing     = true;
-      bool         resume           = false;
-      unsigned int restart_every    = 1;
 
       static void
       declare_parameters(dealii::ParameterHandler &prm);

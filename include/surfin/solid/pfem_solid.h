@@ -19,6 +19,7 @@
 #include <surfin/solid/element_kernel.h>
 #include <surfin/solid/scene.h>
 #include <surfin/solid/sparse_lu.h>
+#include <surfin/solid/time_loop.h>
 #include <surfin/transfer/state_transfer.h>
 
 #include <array>
@@ -32,7 +33,7 @@ namespace surfin
   namespace solid
   {
     /// Everything a run needs from the .prm, read and checked before step 1.
-    struct PFEMSolidParameters
+    struct PFEMSolidParameters : RunOutputParameters
     {
       // Discretisation.
       ElementType element                   = ElementType::p1p1;
@@ -82,12 +83,6 @@ namespace surfin
       transfer::TransferParameters            transfer;
       // Contact between the bodies.
       ContactParameters contact;
-      // Output and restart.
-      std::string  output_directory = "output";
-      unsigned int vtu_every        = 1;
-      bool         print_timing     = true;
-      bool         resume           = false;
-      unsigned int restart_every    = 1;
 
       /// The material of body @p body (points of that group).
       const materials::SolidMaterialParameters &
