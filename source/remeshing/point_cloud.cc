@@ -131,17 +131,10 @@ namespace surfin
         if (keep[i])
           {
             // Moving forward in place is safe: n_kept <= i.
-            X[n_kept]                     = X[i];
-            u[n_kept]                     = u[i];
-            velocity[n_kept]              = velocity[i];
-            stress_rate[n_kept]           = stress_rate[i];
-            d_avg[n_kept]                 = d_avg[i];
-            phi[n_kept]                   = phi[i];
-            temperature[n_kept]           = temperature[i];
-            reference_nodal_force[n_kept] = reference_nodal_force[i];
-            boundary_tags[n_kept]         = boundary_tags[i];
-            group[n_kept]                 = group[i];
-            new_index[i]                  = n_kept;
+            for_each_point_array(*this, [&](auto &array) {
+              array[n_kept] = array[i];
+            });
+            new_index[i] = n_kept;
             ++n_kept;
           }
       resize(n_kept);

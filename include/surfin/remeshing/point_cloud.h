@@ -71,6 +71,27 @@ namespace surfin
     };
 
     /**
+     * Calls @p visit with every array of @p cloud (a PointCloud, const or
+     * not), in one fixed order, for what treats all of them alike: the
+     * compaction and the restart files. A new array is added here once.
+     */
+    template <typename Cloud, typename Visitor>
+    void
+    for_each_point_array(Cloud &cloud, Visitor &&visit)
+    {
+      visit(cloud.X);
+      visit(cloud.u);
+      visit(cloud.velocity);
+      visit(cloud.stress_rate);
+      visit(cloud.d_avg);
+      visit(cloud.phi);
+      visit(cloud.temperature);
+      visit(cloud.reference_nodal_force);
+      visit(cloud.boundary_tags);
+      visit(cloud.group);
+    }
+
+    /**
      * A triangle mesh on a point cloud. Cells are counter-clockwise and in
      * canonical order (see canonicalize()), so that the same point set and
      * connectivity always give an identical mesh.
@@ -91,6 +112,17 @@ namespace surfin
       std::vector<std::array<unsigned int, 2>> boundary_edges;
       std::vector<unsigned int>                loop_starts;
     };
+
+    /// Calls @p visit with every array of @p mesh (a Mesh, const or not),
+    /// in one fixed order (restart files).
+    template <typename MeshType, typename Visitor>
+    void
+    for_each_mesh_array(MeshType &mesh, Visitor &&visit)
+    {
+      visit(mesh.cells);
+      visit(mesh.boundary_edges);
+      visit(mesh.loop_starts);
+    }
 
     /**
      * Rotate every cell so that its smallest vertex index comes first (keeping
