@@ -236,8 +236,6 @@ namespace surfin
                            stages,
                            progress);
 
-      summarise(state->time >= end - eps ? "end time reached"
-                                         : "stop after steps");
       std::cout << std::setprecision(8) << "final time = " << summary.final_time
                 << "\npeak temperature = " << summary.peak_temperature
                 << " at t = " << summary.peak_temperature_time

@@ -248,9 +248,6 @@ namespace surfin
                     stages,
                     progress);
 
-      summarise(state->time >= end - eps ? "end time reached"
-                                         : "stop after steps");
-
       std::cout << std::setprecision(10)
                 << "final time = " << summary.final_time
                 << "\nfinal reaction force F_y = "

@@ -7,7 +7,7 @@
 // and P = F S (e.g. Holzapfel, Nonlinear Solid Mechanics, section 6.5).
 // Checked:
 // 1. its tangent A = dP/dF against central differences of P, at a general
-//    F, to 1e-6 relative;
+//    F, to 1e-6 relative (and the P of stress() against piola_stress());
 // 2. a closed-form state: the block of highly_constrained_block.prm on
 //    rollers (left u_x = 0, bottom u_y = 0, right free) stretched by u_y on
 //    the whole top edge deforms homogeneously, F = diag(l1, l2, 1) with
@@ -148,6 +148,11 @@ main()
             }
         std::cout << "tangent = central differences of P to 1e-6: "
                   << (error < 1e-6 * size ? "yes" : "no") << std::endl;
+        std::cout << "stress() and piola_stress() give the same P: "
+                  << ((P - law.piola_stress(F, {})).norm() <= 1e-14 * P.norm()
+                        ? "yes"
+                        : "no")
+                  << std::endl;
       }
 
       // 2. The closed form of the stretched block.

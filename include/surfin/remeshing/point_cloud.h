@@ -73,7 +73,8 @@ namespace surfin
     /**
      * Calls @p visit with every array of @p cloud (a PointCloud, const or
      * not), in one fixed order, for what treats all of them alike: the
-     * compaction and the restart files. A new array is added here once.
+     * compaction and the restart files. A new array is added here and in
+     * PointCloud::resize (with its value for new points).
      */
     template <typename Cloud, typename Visitor>
     void

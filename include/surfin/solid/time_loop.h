@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -85,11 +86,14 @@ namespace surfin
       /// be completed; it is then undone.
       std::function<void(double target, double dt)> advance;
       /// After a failed step was undone, before the retry: forget what was
-      /// built for the failed step.
+      /// built for the failed step. What it changes in the state is part of
+      /// the state the retry (and a later rollback) starts from.
       std::function<void()> prepare_retry;
       /// Writes the restart file of the state (on a stop between steps).
       std::function<void()> write_restart;
-      /// Writes summary.json of the state with @p stop_reason.
+      /// Writes summary.json of the state with @p stop_reason ("end time
+      /// reached", "stop after steps", "time step below the minimum" or the
+      /// signal).
       std::function<void(const std::string &stop_reason)> summarise;
     };
 
@@ -151,12 +155,14 @@ namespace surfin
      *
      * 1. Between steps, a SIGINT/SIGTERM (base::InterruptHandler) or
      *    "stop after steps" stops the run with a restart file; the signal
-     *    also writes summary.json and throws base::Interrupted.
+     *    also throws base::Interrupted.
      * 2. A step ends at the next output time at the latest.
      * 3. A step that fails is undone: the run goes back to the last
      *    accepted state and retries with half the time step, and says so.
      *    Below the minimum time step it writes summary.json and stops with
      *    an error; the last output and restart file stay as they are.
+     *
+     * Every way out writes summary.json, with signals still caught.
      *
      * @p State is copied to keep the last accepted state; it has the
      * members time, dt, next_output_time, step and n_rollbacks.
@@ -177,14 +183,14 @@ namespace surfin
             {
               stages.write_restart();
               stages.summarise(base::signal_name(signal));
-              throw base::Interrupted(
-                signal,
-                "stopped by " + base::signal_name(signal) + " after step " +
-                  std::to_string(state->step) +
-                  " (t = " + std::to_string(state->time) +
-                  "); the restart file and summary.json are in " +
-                  limits.output_directory +
-                  ", resume with --set \"restart/resume=true\"");
+              std::ostringstream message;
+              message << "stopped by " << base::signal_name(signal)
+                      << " after step " << state->step
+                      << " (t = " << state->time
+                      << "); the restart file and summary.json are in "
+                      << limits.output_directory
+                      << ", resume with --set \"restart/resume=true\"";
+              throw base::Interrupted(signal, message.str());
             }
           if (limits.stop_after_steps > 0 &&
               progress.steps_done == limits.stop_after_steps)
@@ -194,7 +200,7 @@ namespace surfin
                         << " steps as asked; resume with restart/resume = "
                            "true"
                         << std::endl;
-              return;
+              break;
             }
 
           const double target =
@@ -211,8 +217,8 @@ namespace surfin
               *state    = good;
               state->dt = dt / 2.0;
               ++state->n_rollbacks;
-              good = *state;
               stages.prepare_retry();
+              good = *state;
               // The progress line may leave the stream at a fixed precision.
               std::cout << std::defaultfloat << std::setprecision(8)
                         << "step at t = " << target << " failed ("
@@ -231,6 +237,9 @@ namespace surfin
                 }
             }
         }
+      stages.summarise(state->time >= limits.end_time - eps
+                         ? "end time reached"
+                         : "stop after steps");
     }
   } // namespace solid
 } // namespace surfin
