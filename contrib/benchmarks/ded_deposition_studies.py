@@ -104,6 +104,7 @@ def main():
     end = options.end_time or default_end
 
     rows = []
+    extent = 0.0
     fig, ax = plt.subplots(figsize=(8, 4.5))
     with tempfile.TemporaryDirectory() as tmp:
         for k, (label, settings) in enumerate(cases):
@@ -127,12 +128,14 @@ def main():
                   flush=True)
             if os.path.exists(os.path.join(folder, "solution.pvd")):
                 t, segments = outline_at(folder, end)
+                extent = max([extent] + [x for segment in segments for x, _ in segment])
                 for s, segment in enumerate(segments):
                     xs, ys = zip(*segment)
                     ax.plot(xs, ys, color=f"C{k}", lw=1, label=f"{label} (t = {t:g} ms)" if s == 0 else None)
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_aspect("equal")
-    ax.set_xlim(0, 2.0)
+    # The plate section's default half width, or the widest bead.
+    ax.set_xlim(0, max(2.0, 1.05 * extent))
     ax.set_ylim(-0.05, 1.1)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
