@@ -77,8 +77,7 @@ namespace surfin
     DepositionPFEM::run()
     {
       write_used_parameters(prm, parameters.output_directory);
-      const std::string csv_file = parameters.output_directory + "/history.csv";
-      solid::start_run(
+      const std::string csv_file = solid::start_run(
         state,
         parameters,
         csv_header,

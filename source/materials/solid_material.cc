@@ -76,8 +76,6 @@ namespace surfin
                                      const ElasticEnergy  energy,
                                      const HardeningLaw  &hardening)
         : SolidLaw(moduli)
-        , energy(energy)
-        , hardening(hardening)
         , law(energy, moduli.bulk_modulus, moduli.shear_modulus, hardening)
     {
     }
@@ -103,7 +101,9 @@ namespace surfin
     void
     J2PlasticityLaw::parse_coefficients(dealii::ParameterHandler &prm)
     {
-      energy = elastic_energy_from_name(prm.get("elastic energy"));
+      const ElasticEnergy energy =
+        elastic_energy_from_name(prm.get("elastic energy"));
+      HardeningLaw hardening;
       in_subsection(prm, "hardening", [&]() {
         hardening.parse_parameters(prm);
       });

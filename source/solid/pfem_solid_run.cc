@@ -48,8 +48,7 @@ namespace surfin
     PFEMSolid::run()
     {
       write_used_parameters(prm, parameters.output_directory);
-      const std::string csv_file = parameters.output_directory + "/history.csv";
-      start_run(
+      const std::string csv_file = start_run(
         state,
         parameters,
         csv_header,

@@ -180,7 +180,7 @@ namespace surfin
       double
       initial_yield_stress() const override
       {
-        return hardening.yield_stress(0.0);
+        return law.hardening().yield_stress(0.0);
       }
 
       void
@@ -192,9 +192,7 @@ namespace surfin
       parse_coefficients(dealii::ParameterHandler &prm) override;
 
     private:
-      ElasticEnergy energy;
-      HardeningLaw  hardening;
-      J2Plasticity  law;
+      J2Plasticity law;
     };
 
 

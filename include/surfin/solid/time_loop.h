@@ -102,10 +102,11 @@ namespace surfin
      * The start of a run: with "restart/resume" the state of the restart
      * file (@p read_restart), otherwise the initial state and its first
      * output (@p create_initial_state) with an empty history of
-     * @p csv_header; history.csv then holds the state's rows.
+     * @p csv_header; history.csv then holds the state's rows. Returns the
+     * path of history.csv, to which the run appends its rows.
      */
     template <typename State>
-    void
+    std::string
     start_run(std::unique_ptr<State>      &state,
               const RunOutputParameters   &output,
               const std::string           &csv_header,
@@ -123,8 +124,9 @@ namespace surfin
           create_initial_state();
           state->csv_rows = csv_header;
         }
-      std::ofstream(output.output_directory + "/history.csv")
-        << state->csv_rows;
+      const std::string history_file = output.output_directory + "/history.csv";
+      std::ofstream(history_file) << state->csv_rows;
+      return history_file;
     }
 
 
