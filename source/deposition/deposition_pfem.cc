@@ -438,23 +438,37 @@ namespace surfin
 
 
     double
+    DepositionPFEM::quadrature_temperature(const std::size_t  cell,
+                                           const unsigned int q) const
+    {
+      const auto &corners     = state->mesh.cells[cell];
+      const auto &temperature = state->cloud.temperature;
+      const auto &xi          = quadrature.point(q);
+      return (1.0 - xi[0] - xi[1]) * temperature[corners[0]] +
+             xi[0] * temperature[corners[1]] + xi[1] * temperature[corners[2]];
+    }
+
+
+    double
+    DepositionPFEM::stress_free_volume(const std::size_t  cell,
+                                       const unsigned int q) const
+    {
+      return element.law()
+        .stress_free_volume(quadrature_temperature(cell, q), cell_parts[cell])
+        .ratio;
+    }
+
+
+    double
     DepositionPFEM::internal_energy() const
     {
-      const auto &s     = *state;
-      const auto &cells = s.mesh.cells;
-      const auto &law   = element.law();
-      double      U     = 0.0;
-      for (std::size_t k = 0; k < cells.size(); ++k)
+      const auto &law = element.law();
+      double      U   = 0.0;
+      for (std::size_t k = 0; k < state->mesh.cells.size(); ++k)
         for (unsigned int q = 0; q < quadrature.size(); ++q)
-          {
-            const auto  &xi = quadrature.point(q);
-            const double theta =
-              (1.0 - xi[0] - xi[1]) * s.cloud.temperature[cells[k][0]] +
-              xi[0] * s.cloud.temperature[cells[k][1]] +
-              xi[1] * s.cloud.temperature[cells[k][2]];
-            U += law.internal_energy(theta, cell_parts[k]) *
-                 referential_volume(k, q);
-          }
+          U +=
+            law.internal_energy(quadrature_temperature(k, q), cell_parts[k]) *
+            referential_volume(k, q);
       return U;
     }
 
@@ -559,13 +573,17 @@ namespace surfin
       // F_n and C_v for the transfer, at the moved quadrature points.
       old_states.tensor_kinds = {transfer::TensorKind::deformation,
                                  transfer::TensorKind::isochoric_deformation};
-      old_states.scalar_kinds = {};
+      // With the stress-free volume of each old point the new points can
+      // be given the old point's elastic volume (remesh()).
+      old_states.scalar_kinds = {transfer::ScalarKind::volume_ratio};
       old_states.positions    = quadrature_points();
       old_states.allocate();
+      const unsigned int n_q = quadrature.size();
       for (std::size_t q = 0; q < updated.size(); ++q)
         {
           old_states.tensors[2 * q]     = updated[q].F_history;
           old_states.tensors[2 * q + 1] = updated[q].viscous_deformation;
+          old_states.scalars[q]         = stress_free_volume(q / n_q, q % n_q);
         }
     }
 
@@ -638,6 +656,7 @@ namespace surfin
       dealii::TimerOutput::Scope timer(computing_timer, "transfer");
       transfer::QuadratureStates transferred;
       transferred.tensor_kinds      = old_states.tensor_kinds;
+      transferred.scalar_kinds      = old_states.scalar_kinds;
       transferred.positions         = quadrature_points();
       const unsigned int        n_q = quadrature.size();
       std::vector<unsigned int> candidates(
@@ -656,6 +675,14 @@ namespace surfin
           s.history[q].F_history = transferred.tensors[2 * q];
           s.history[q].viscous_deformation =
             dealii::symmetrize(transferred.tensors[2 * q + 1]);
+          // A new point keeps the elastic volume J_n / J_free of the old
+          // one at its own stress-free volume J_free (of its part at its
+          // temperature): thermal and transformation stretches are not
+          // history. A kept cell keeps its history as it is.
+          if (parameters.carry_elastic_volume &&
+              candidates[q] == dealii::numbers::invalid_unsigned_int)
+            s.history[q].F_history *= std::cbrt(
+              stress_free_volume(q / n_q, q % n_q) / transferred.scalars[q]);
           if (!(determinant(s.history[q].F_history) > 0))
             throw StepFailure("the transferred history has det F <= 0");
         }

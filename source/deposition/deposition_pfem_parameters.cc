@@ -32,8 +32,10 @@ namespace surfin
           "TRI3",
           Patterns::Selection("TRI3|P1P1"),
           "TRI3: displacement and temperature at the corners (the thesis' "
-          "element). P1P1: also a nodal volume dilatation phi that sets the "
-          "volume the law sees (F~ = (phi / J)^(1/3) F, section 4.1.2), so "
+          "element). P1P1: also a nodal volume ratio phi, relative to the "
+          "stress-free volume J_free of the point's part at its temperature, "
+          "that sets the volume the law sees (F~ = (phi J_free / J)^(1/3) F, "
+          "section 4.1.2 with thermal and transformation stretches), so "
           "that the isochoric flow of the melt does not lock the linear "
           "triangle.");
         prm.declare_entry(
@@ -200,6 +202,19 @@ namespace surfin
           "transferred stays near the identity in the flowing melt. false "
           "keeps the accumulated F_n and C_v of the thesis, whose separate "
           "interpolation fails in the reference case (doc/ded_deposition.md).");
+        prm.declare_entry(
+          "carry elastic volume",
+          "true",
+          Patterns::Bool(),
+          "Carry each quadrature point's volume relative to its stress-free "
+          "volume (the thermal expansion and transformation stretch at its "
+          "temperature, of its part) to the new points of a remesh, so that a "
+          "point that lands in a cell of another part or at another "
+          "temperature keeps its volumetric stress. false carries det F_n as "
+          "it is (the thesis): a new cell of the connection zone on the cold "
+          "plate then starts with the volume of the melt, some 7 % more than "
+          "that of its solid, and a tension of several GPa "
+          "(doc/ded_deposition.md).");
       }
       prm.leave_subsection();
 
@@ -324,7 +339,8 @@ namespace surfin
       });
       in_subsection(prm, "transfer", [&]() {
         transfer.parse_parameters(prm);
-        elastic_reference = prm.get_bool("elastic reference");
+        elastic_reference    = prm.get_bool("elastic reference");
+        carry_elastic_volume = prm.get_bool("carry elastic volume");
       });
       in_subsection(prm, "results", [&]() {
         wetting_chord       = get_positive_double(prm, "wetting chord");

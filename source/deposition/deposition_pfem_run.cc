@@ -86,7 +86,9 @@ namespace surfin
           create_initial_state();
           if (parameters.vtu_every > 0)
             write_vtu();
-        });
+        },
+        parameters.end_time,
+        [&](const double time) { return parameters.output_interval_at(time); });
       std::cout << "ded_deposition: " << state->cloud.size() << " points, "
                 << state->mesh.cells.size() << " elements, " << n_dofs
                 << " unknowns" << std::endl;
@@ -193,7 +195,7 @@ namespace surfin
             if (parameters.vtu_every > 0 &&
                 s.output_index % parameters.vtu_every == 0)
               write_vtu();
-            if (s.output_index % parameters.restart_every == 0)
+            if (parameters.writes_restart(s.output_index, s.time >= end - eps))
               write_restart();
           }
 

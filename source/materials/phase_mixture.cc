@@ -192,6 +192,34 @@ namespace surfin
                  : p.melt.density;
       }
 
+      /// The volume ratios at which the phases are free of volumetric
+      /// stress, line 13: transformation stretch (5.15) in the phase the
+      /// part does not start in, thermal expansion (5.17) of the solid from
+      /// the part's reference temperature.
+      template <typename Number>
+      struct StressFreeVolumes
+      {
+        Number solid;
+        double melt;
+      };
+
+      template <typename Number>
+      StressFreeVolumes<Number>
+      stress_free_volumes(const PhaseMixtureParameters &p,
+                          const Number                 &theta,
+                          const PartState              &part)
+      {
+        using std::exp;
+        const bool starts_solid =
+          part.initial_phase == PartState::InitialPhase::solid;
+        const double theta_ref_sol = starts_solid
+                                       ? part.initial_temperature
+                                       : p.melt_temperature - p.melt_range;
+        return {exp(p.solid.thermal_expansion * (theta - theta_ref_sol)) *
+                  (starts_solid ? 1.0 : 1.0 / p.transformation_stretch),
+                starts_solid ? p.transformation_stretch : 1.0};
+      }
+
       /// The temperature-only part of the law: melt fraction (5.10) and its
       /// rate, the part's density and volume fractions (Algorithm 3, lines
       /// 4-11 and 27), heat capacity (5.42 without chi), conductivity
@@ -473,6 +501,40 @@ namespace surfin
     }
 
 
+    StressFreeVolume
+    PhaseMixture::stress_free_volume(const double     theta_in,
+                                     const PartState &part) const
+    {
+      using AD = Sacado::Fad::SFad<double, 1>;
+      using std::sqrt;
+      using std::tanh;
+      const AD     theta(1, 0, theta_in);
+      const auto  &melt  = coefficients.melt;
+      const auto  &solid = coefficients.solid;
+      const AD     zeta  = 0.5 * (tanh(2.0 / coefficients.melt_range *
+                                  (theta - coefficients.melt_temperature)) +
+                             1.0);
+      const double rho_0 = density(part);
+      // The volumetric Kirchhoff stress of the mixture at F = J^(1/3) I and
+      // C_v = I is sum_i xi_i K_i / 2 ((J / J_i)^2 - 1), zero at this J.
+      const AD E_sol =
+        theta_in < coefficients.melt_temperature
+          ? AD(solid.young_modulus +
+               solid.young_modulus_slope *
+                 (theta - solid.young_modulus_reference_temperature))
+          : AD(solid_young_modulus(coefficients.melt_temperature));
+      const AD w_sol = (1.0 - zeta) * rho_0 / solid.density * E_sol /
+                       (3.0 - 6.0 * solid.poisson_ratio);
+      const AD w_mel = zeta * rho_0 / melt.density * melt.young_modulus /
+                       (3.0 - 6.0 * melt.poisson_ratio);
+      const StressFreeVolumes<AD> J =
+        stress_free_volumes(coefficients, theta, part);
+      const AD ratio = sqrt((w_sol + w_mel) / (w_sol / (J.solid * J.solid) +
+                                               w_mel / (J.melt * J.melt)));
+      return {ratio.val(), ratio.dx(0)};
+    }
+
+
     double
     PhaseMixture::density(const PartState &part) const
     {
@@ -551,21 +613,12 @@ namespace surfin
       const AD    &zeta_mel  = caloric.zeta_mel;
       const AD    &zeta_rate = caloric.zeta_rate;
       const double rho_0     = caloric.density;
-      const bool   starts_solid =
-        part.initial_phase == PartState::InitialPhase::solid;
-      const double J_tra_sol =
-        starts_solid ? 1.0 : 1.0 / coefficients.transformation_stretch;
-      const double J_tra_mel =
-        starts_solid ? coefficients.transformation_stretch : 1.0;
-      const double theta_ref_sol =
-        starts_solid ? part.initial_temperature
-                     : coefficients.melt_temperature - coefficients.melt_range;
 
       // Volumetric deformation, line 13.
-      const AD J_thm_sol =
-        exp(solid.thermal_expansion * (theta - theta_ref_sol));
-      const AD J_e_sol = J / (J_thm_sol * J_tra_sol);
-      const AD J_e_mel = J / J_tra_mel;
+      const StressFreeVolumes<AD> J_free =
+        stress_free_volumes(coefficients, theta, part);
+      const AD J_e_sol = J / J_free.solid;
+      const AD J_e_mel = J / J_free.melt;
 
       // Viscous evolution in the melt, lines 14-22: Newton in doubles, then
       // one Newton step in AD numbers from the converged state, which

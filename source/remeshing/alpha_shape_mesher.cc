@@ -59,17 +59,17 @@ namespace surfin
       }
 
       /**
-       * For each segment whether its interior crosses the interior of
-       * another one in a single point that is no end point (what the CDT
-       * would need a new vertex for), by the exact orientation predicate.
-       * Quadratic, with a bounding-box test first: only called when the CDT
-       * found a crossing.
+       * Calls @p f(i, j) for each pair of segments whose interiors cross in
+       * a single point that is no end point (what the CDT would need a new
+       * vertex for), by the exact orientation predicate. Quadratic, with a
+       * bounding-box test first: only called when the CDT found a crossing.
        */
-      std::vector<bool>
-      crossing_segments(const std::vector<Point2>                      &X,
-                        const std::vector<std::array<unsigned int, 2>> &edges)
+      template <typename Function>
+      void
+      for_each_crossing(const std::vector<Point2>                      &X,
+                        const std::vector<std::array<unsigned int, 2>> &edges,
+                        const Function                                 &f)
       {
-        std::vector<bool> crossing(edges.size(), false);
         for (std::size_t i = 0; i < edges.size(); ++i)
           for (std::size_t j = i + 1; j < edges.size(); ++j)
             {
@@ -86,8 +86,21 @@ namespace surfin
               if (abc != CGAL::COLLINEAR && abd != CGAL::COLLINEAR &&
                   abc != abd && cda != CGAL::COLLINEAR &&
                   cdb != CGAL::COLLINEAR && cda != cdb)
-                crossing[i] = crossing[j] = true;
+                f(i, j);
             }
+      }
+
+      /// For each segment whether it crosses another one.
+      std::vector<bool>
+      crossing_segments(const std::vector<Point2>                      &X,
+                        const std::vector<std::array<unsigned int, 2>> &edges)
+      {
+        std::vector<bool> crossing(edges.size(), false);
+        for_each_crossing(X,
+                          edges,
+                          [&](const std::size_t i, const std::size_t j) {
+                            crossing[i] = crossing[j] = true;
+                          });
         return crossing;
       }
 
@@ -112,6 +125,33 @@ namespace surfin
         return winding;
       }
     } // namespace
+
+
+    std::vector<std::array<unsigned int, 2>>
+    without_crossings_within_groups(
+      const std::vector<Point2>                      &X,
+      const std::vector<unsigned int>                &point_group,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges)
+    {
+      std::vector<bool> left_out(constrained_edges.size(), false);
+      for_each_crossing(X,
+                        constrained_edges,
+                        [&](const std::size_t i, const std::size_t j) {
+                          const unsigned int group =
+                            point_group[constrained_edges[i][0]];
+                          bool within = true;
+                          for (const std::size_t e : {i, j})
+                            for (const unsigned int p : constrained_edges[e])
+                              within = within && point_group[p] == group;
+                          if (within)
+                            left_out[i] = left_out[j] = true;
+                        });
+      std::vector<std::array<unsigned int, 2>> kept;
+      for (std::size_t e = 0; e < constrained_edges.size(); ++e)
+        if (!left_out[e])
+          kept.push_back(constrained_edges[e]);
+      return kept;
+    }
 
 
     void

@@ -107,8 +107,22 @@ namespace surfin
       Mesh                                     mesh;
       std::vector<std::array<unsigned int, 3>> behind_front;
       double                                   front = -1.0;
-      for (const auto &cell :
-           constrained_delaunay_cells(X, constrained_edges, region))
+      std::vector<std::array<unsigned int, 3>> candidates;
+      try
+        {
+          candidates = constrained_delaunay_cells(X, constrained_edges, region);
+        }
+      catch (const std::runtime_error &)
+        {
+          // The melt's surface folded onto itself: its crossing edges are
+          // left out. A crossing between plate and stream (the melt run
+          // into the plate) stays a failure, which a smaller step avoids.
+          candidates = constrained_delaunay_cells(
+            X,
+            without_crossings_within_groups(X, point_group, constrained_edges),
+            region);
+        }
+      for (const auto &cell : candidates)
         {
           if (element_group(cell, point_group) != ElementGroup::connection)
             {

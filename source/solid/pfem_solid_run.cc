@@ -57,7 +57,9 @@ namespace surfin
           create_initial_state();
           if (parameters.vtu_every > 0)
             write_vtu(state->output_index);
-        });
+        },
+        parameters.end_time,
+        [&](double) { return parameters.output_interval; });
 
       std::cout << "asperity_shearing: "
                 << element_type_name(parameters.element)
@@ -195,7 +197,7 @@ namespace surfin
             if (parameters.vtu_every > 0 &&
                 s.output_index % parameters.vtu_every == 0)
               write_vtu(s.output_index);
-            if (s.output_index % parameters.restart_every == 0)
+            if (parameters.writes_restart(s.output_index, s.time >= end - eps))
               {
                 // Without the solver history, which the run then
                 // forgets too: the refreshed factors pay for

@@ -39,6 +39,7 @@ namespace surfin
     ThermoMechanicalElement::point_state(const CellGeometry &geometry,
                                          const unsigned int  q,
                                          const ThermoMechanicalHistory &history,
+                                         const materials::PartState    &part,
                                          const dealii::Vector<double>  &d,
                                          const dealii::Vector<double>  &d_old,
                                          PointState &state) const
@@ -76,6 +77,8 @@ namespace surfin
         throw StepFailure("J = det F <= 0 at a quadrature point");
       if (!(state.phi > 0.0) || !std::isfinite(state.phi))
         throw StepFailure("volume dilatation phi <= 0 at a quadrature point");
+      if (settings.mixed)
+        state.free_volume = material.stress_free_volume(state.theta, part);
     }
 
 
@@ -83,7 +86,8 @@ namespace surfin
     ThermoMechanicalElement::material_deformation(const PointState &state) const
     {
       if (settings.mixed)
-        return std::cbrt(state.phi / state.J) * state.F;
+        return std::cbrt(state.phi * state.free_volume.ratio / state.J) *
+               state.F;
       return state.F;
     }
 
@@ -119,7 +123,7 @@ namespace surfin
       PointState state;
       for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
         {
-          point_state(geometry, q, history[q], d, d_old, state);
+          point_state(geometry, q, history[q], part, d, d_old, state);
           materials::PhaseMixtureResponse m;
           try
             {
@@ -142,9 +146,13 @@ namespace surfin
           // d r_mec / dF become those in F through F~ (4.17)-(4.21).
           Tensor<2, 3> dP_dphi;
           double       dr_dphi = 0.0;
+          // J_free' / J_free: F~ grows with J_free^(1/3) at fixed phi and F.
+          const double free_volume_rate =
+            state.free_volume.temperature_derivative / state.free_volume.ratio;
           if (settings.mixed && tangent)
             {
-              const double c = std::cbrt(state.phi / state.J);
+              const double c =
+                std::cbrt(state.phi * state.free_volume.ratio / state.J);
               auto        &A = m.piola_stress_derivative;
               Tensor<2, 3> A_F;
               for (unsigned int i = 0; i < 3; ++i)
@@ -158,6 +166,11 @@ namespace surfin
               const double R_F = scalar_product(R, state.F);
               R                = c * (R - R_F * F_inv_T / 3.0);
               dr_dphi          = c * R_F / (3.0 * state.phi);
+              // d/dtheta through F~ = dP/dphi phi J_free' / J_free.
+              m.piola_stress_temperature_derivative +=
+                state.phi * free_volume_rate * dP_dphi;
+              m.thermal.heat_source_derivative +=
+                state.phi * free_volume_rate * dr_dphi;
             }
 
           // Momentum: stress, inertia (2.22) and body force.
@@ -203,14 +216,19 @@ namespace surfin
                                              dV0,
                                              residual,
                                              tangent);
-          // The stabilised projection of J onto phi (4.3), (4.7).
+          // The stabilised projection (4.3), (4.7) of the elastic volume
+          // J / J_free onto phi: a continuous phi then represents the jump
+          // of the stress-free volume between solid plate, solid stream and
+          // melt without a volumetric stress.
           const double w     = settings.phi_weight,
                        s_phi = settings.stabilisation_over_shear;
+          const double J_elastic =
+            settings.mixed ? state.J / state.free_volume.ratio : 0.0;
           for (const unsigned int i : phi_dofs)
             {
               const double N_i = geometry.shape_value(i, q);
               residual[i] += w *
-                             (N_i * (state.phi - state.J) +
+                             (N_i * (state.phi - J_elastic) +
                               s_phi * (N_i - 1.0 / 3.0) * state.phi) *
                              dV0;
             }
@@ -225,9 +243,12 @@ namespace surfin
                   const unsigned int  k = fe.system_to_component_index(j).first;
                   const Tensor<1, 2> &Gj = state.G[j];
                   (*tangent)(i, j) -=
-                    w * N_i * state.J *
+                    w * N_i * J_elastic *
                     (F_inv_T[k][0] * Gj[0] + F_inv_T[k][1] * Gj[1]) * dV0;
                 }
+              for (unsigned int b = 0; b < theta_dofs.size(); ++b)
+                (*tangent)(i, theta_dofs[b]) +=
+                  w * N_i * J_elastic * free_volume_rate * N_theta[b] * dV0;
               for (const unsigned int j : phi_dofs)
                 (*tangent)(i, j) += w * (N_i + s_phi * (N_i - 1.0 / 3.0)) *
                                     geometry.shape_value(j, q) * dV0;
@@ -298,7 +319,7 @@ namespace surfin
       PointState state;
       for (unsigned int q = 0; q < geometry.n_quadrature_points; ++q)
         {
-          point_state(geometry, q, history[q], d, d_old, state);
+          point_state(geometry, q, history[q], part, d, d_old, state);
           const Tensor<2, 3> F           = material_deformation(state);
           const auto         m           = material.evaluate(F,
                                            state.theta,

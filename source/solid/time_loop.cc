@@ -43,9 +43,11 @@ namespace surfin
           "every",
           "1",
           Integer(1),
-          "Write restart.bin at every n-th output time (and when the run "
-          "stops after 'time/stop after steps' or on SIGINT/SIGTERM). A run "
-          "resumed from it repeats the uninterrupted run bit for bit.");
+          "Write restart.bin at every n-th output time, at the end time, and "
+          "when the run stops after 'time/stop after steps' or on "
+          "SIGINT/SIGTERM. A run resumed from it repeats the uninterrupted "
+          "run bit for bit; resumed from the one at the end time with a later "
+          "end time, it goes on to that.");
       }
       prm.leave_subsection();
     }

@@ -7,7 +7,9 @@
 // removal and remeshing at every step (about 140 steps), in a child process;
 // the parent sends SIGTERM once the child has written 40 steps, so the step at
 // which it stops depends on timing, and restart files are written only
-// every 10 outputs, so that the stop falls between them.
+// every 10 outputs, so that the stop falls between them. A run that reached
+// its end time (and wrote its restart file there) and is resumed with a
+// later one goes on to it, again bit for bit.
 #include <deal.II/base/multithread_info.h>
 
 #include <filesystem>
@@ -24,7 +26,9 @@ namespace
   /// ded_deposition on the gravity-current scene into @p directory, with
   /// its progress lines discarded; returns the exit code.
   int
-  run(const std::string &directory, const bool resume)
+  run(const std::string              &directory,
+      const bool                      resume,
+      const std::vector<std::string> &settings = {})
   {
     std::vector<std::string> arguments = {deposition_test::scene_file(
                                             "gravity_current"),
@@ -38,6 +42,8 @@ namespace
                                           "output/print timing=false"};
     if (resume)
       arguments.insert(arguments.end(), {"--set", "restart/resume=true"});
+    for (const auto &setting : settings)
+      arguments.insert(arguments.end(), {"--set", setting});
     std::ostringstream    log;
     std::streambuf *const console = std::cout.rdbuf(log.rdbuf());
     const int             code    = deposition_test::run_program(arguments);
@@ -50,7 +56,8 @@ int
 main()
 {
   dealii::MultithreadInfo::set_thread_limit(1);
-  for (const std::string directory : {"uninterrupted", "interrupted"})
+  for (const std::string directory :
+       {"uninterrupted", "interrupted", "continued"})
     std::filesystem::remove_all(directory);
   run("uninterrupted", false);
 
@@ -69,6 +76,21 @@ main()
             << "; final restart files identical: "
             << (test_tools::same_file_content("uninterrupted/restart.bin",
                                               "interrupted/restart.bin")
+                  ? "yes"
+                  : "no")
+            << std::endl;
+
+  // A finished run goes on to a later end time: the run to half the end
+  // time (an output time that is not a restart output) resumed without
+  // that setting.
+  run("continued", false, {"time/end time=1.5e7"});
+  std::cout << "run to t = 1.5e7 ms continued to 3e7 ms, exit status "
+            << run("continued", true) << "; history.csv and final restart "
+            << "file identical to the uninterrupted run: "
+            << (test_tools::same_file_content("uninterrupted/history.csv",
+                                              "continued/history.csv") &&
+                    test_tools::same_file_content("uninterrupted/restart.bin",
+                                                  "continued/restart.bin")
                   ? "yes"
                   : "no")
             << std::endl;

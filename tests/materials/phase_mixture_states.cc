@@ -3,7 +3,9 @@
 // - stress-free states: the plate at its initial temperature, after free
 //   thermal expansion, and molten with its transformation stretch; the
 //   stream solidified and cooled to 25 C with its transformation stretch
-//   (5.15) and thermal contraction (5.17);
+//   (5.15) and thermal contraction (5.17); the stress-free volume that the
+//   law reports for them, and for half-molten points, where it is the
+//   mixture's (its pressure vanishes there);
 // - under a large held shear the melt's flow keeps det C_v = 1 and relaxes
 //   the stress completely, also in one step of 1000 tau (tau = 2 eta_v /
 //   G_mel; the small-strain Maxwell responses are in maxwell_melt.cc);
@@ -23,6 +25,8 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <utility>
 
 using namespace dealii;
 using namespace surfin::materials;
@@ -76,7 +80,35 @@ namespace
                   << (r.piola_stress.norm() / p.melt.young_modulus < 1e-9
                         ? "yes"
                         : "NO")
+                  << ", stress_free_volume = det F to 1e-12: "
+                  << (std::abs(law.stress_free_volume(c.theta, c.part).ratio -
+                               determinant(c.F)) < 1e-12
+                        ? "yes"
+                        : "NO")
                   << std::endl;
+      }
+
+    // Half molten, the phases' stress-free volumes differ by J_tra; the
+    // mixture carries no stress at the volume the law reports, and does at
+    // the phases' own volumes.
+    const std::pair<const char *, PartState> parts[] = {{"plate", plate},
+                                                        {"stream", stream}};
+    for (const auto &[name, part] : parts)
+      {
+        const double theta  = p.melt_temperature;
+        const double J_free = law.stress_free_volume(theta, part).ratio;
+        const auto   r =
+          law.evaluate(isotropic(J_free), theta, theta, I, 1.0, part);
+        const auto r_1 =
+          law.evaluate(isotropic(1.0), theta, theta, I, 1.0, part);
+        std::ostringstream line;
+        line << name << " half molten: J_free = " << std::setprecision(6)
+             << J_free << ", |P| / E_mel below 1e-9 there: "
+             << (r.piola_stress.norm() / p.melt.young_modulus < 1e-9 ? "yes"
+                                                                     : "NO")
+             << ", |P| at J = 1: " << std::setprecision(3)
+             << r_1.piola_stress.norm() << " MPa";
+        std::cout << line.str() << std::endl;
       }
   }
 

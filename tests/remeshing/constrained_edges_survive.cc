@@ -1,5 +1,6 @@
 // Constrained edges are part of the mesh even where the plain Delaunay
-// triangulation has other edges, and crossing constraints are rejected.
+// triangulation has other edges, and crossing constraints are rejected;
+// without_crossings_within_groups() leaves out those of one point group.
 //
 // 1. The thin quadrilateral (-1,0), (1,0), (0,0.25), (0,-0.25): the
 //    circumcircle of (-1,0), (1,0), (0,0.25) has centre (0,-1.875) and
@@ -178,6 +179,18 @@ main()
         {
           std::cout << "rejected: " << exc.what() << std::endl;
         }
+      // A body's boundary that folded onto itself loses its crossing edges;
+      // edges of two groups that cross are kept (and then rejected).
+      for (const std::vector<unsigned int> &groups :
+           {std::vector<unsigned int>{2, 2, 2, 2},
+            std::vector<unsigned int>{1, 1, 2, 2}})
+        std::cout << "crossing constraints, point groups " << groups[0]
+                  << groups[1] << groups[2] << groups[3] << ": "
+                  << without_crossings_within_groups(quadrilateral,
+                                                     groups,
+                                                     {{{0, 1}}, {{2, 3}}})
+                       .size()
+                  << " of 2 kept" << std::endl;
     }
   catch (const std::exception &exc)
     {

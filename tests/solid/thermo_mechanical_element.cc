@@ -9,9 +9,12 @@
 // - states with a known answer: a plate cell expanded freely by its
 //   thermal stretch J_thm^(1/3) at a uniform temperature (in all three
 //   directions: the history carries the out-of-plane stretch) has no nodal
-//   forces, and a cell heated adiabatically by r_ext at a uniform
-//   temperature has no thermal residual when theta - theta_n =
-//   r_ext dt / c_0 (the energy balance (2.5) without conduction);
+//   forces, nor has the u-phi-theta element with phi = 1 at the
+//   stress-free volume of a plate and of a solidified stream cell (phi is
+//   the volume relative to the stress-free one), and a cell heated
+//   adiabatically by r_ext at a uniform temperature has no thermal residual
+//   when theta - theta_n = r_ext dt / c_0 (the energy balance (2.5) without
+//   conduction);
 // - the history re-referenced to its elastic state b_e = F C_v^-1 F^T
 //   (elastic_reference()) gives the same residual at a uniform temperature:
 //   to round-off in the solid, and in the melt up to the det C_v = 1
@@ -25,7 +28,9 @@
 #include <surfin/solid/thermo_mechanical_element.h>
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
+#include <tuple>
 
 using namespace dealii;
 using namespace surfin::solid;
@@ -52,6 +57,17 @@ namespace
       table.reinit(fe, three_point_triangle_rule(), vertices, {{0, 1, 2}});
     }
   };
+
+  /// @p settings for the u-phi-theta element, with the melt's
+  /// stabilisation 0.1 K / G (nu = 0.26) and weight K = 1389 MPa.
+  ThermoMechanicalSettings
+  u_phi_theta(ThermoMechanicalSettings settings)
+  {
+    settings.mixed                    = true;
+    settings.stabilisation_over_shear = 0.175;
+    settings.phi_weight               = 1389.0;
+    return settings;
+  }
 
   void
   check_tangent(const char                                 *name,
@@ -172,13 +188,9 @@ main()
                 {{1395.0, 1420.0, 1450.0}});
 
   // The u-phi-theta element (P1P1 with the temperature): the chain rule
-  // through F~ = (phi / J)^(1/3) F in every block, and the phi rows.
+  // through F~ = (phi J_free / J)^(1/3) F in every block, and the phi rows.
   {
-    ThermoMechanicalSettings mixed_settings = settings;
-    mixed_settings.mixed                    = true;
-    mixed_settings.stabilisation_over_shear = 0.175;
-    mixed_settings.phi_weight               = 1389.0;
-    const ThermoMechanicalElement mixed(mixed_settings);
+    const ThermoMechanicalElement mixed(u_phi_theta(settings));
     const Cell                    mixed_cell(true);
     check_tangent("u-phi-theta: solid plate cell at 900 C",
                   mixed,
@@ -271,6 +283,67 @@ main()
     std::cout << "free thermal expansion at 800 C: nodal forces below those "
                  "of a strain of 1e-9: "
               << (force < 195e3 * 1e-9 * 3e-4 ? "yes" : "NO") << std::endl;
+
+    // The u-phi-theta element at the stress-free volume of each part, with
+    // the same phi = 1 at every node: phi is the volume relative to the
+    // stress-free one, so that one continuous phi carries the jump of the
+    // stress-free volume between plate and solidified stream (0.935 of
+    // the melt's at 600 C) without a volumetric stress.
+    {
+      const ThermoMechanicalElement mixed(u_phi_theta(quiet));
+      const Cell                    mixed_cell(true);
+      const auto                    mixed_geometry = mixed_cell.table.cell(0);
+      const unsigned int            m = mixed_cell.fe.n_dofs_per_cell();
+      for (const auto &[name, part, temperature] :
+           {std::make_tuple("plate", plate, 800.0),
+            std::make_tuple("solidified stream", stream, 600.0)})
+        {
+          const double J_free =
+            mixed.law().stress_free_volume(temperature, part).ratio;
+          std::vector<ThermoMechanicalHistory> at_rest(3);
+          for (auto &h : at_rest)
+            for (unsigned int i = 0; i < 3; ++i)
+              h.F_history[i][i] = std::cbrt(J_free);
+          Vector<double> dm(m), dm_old(m), vm(m), rm(m);
+          for (unsigned int i = 0; i < m; ++i)
+            {
+              const unsigned int c =
+                mixed_cell.fe.system_to_component_index(i).first;
+              dm[i]     = c == 2 ? temperature : c == 3 ? 1.0 : 0.0;
+              dm_old[i] = dm[i];
+            }
+          mixed.assemble(mixed_geometry,
+                         at_rest.cbegin(),
+                         part,
+                         dm,
+                         dm_old,
+                         vm,
+                         1.0,
+                         0.0,
+                         rm,
+                         nullptr);
+          double mixed_force = 0.0, volume_residual = 0.0;
+          for (unsigned int i = 0; i < m; ++i)
+            {
+              const unsigned int c =
+                mixed_cell.fe.system_to_component_index(i).first;
+              if (c < 2)
+                mixed_force = std::max(mixed_force, std::abs(rm[i]));
+              else if (c == 3)
+                volume_residual = std::max(volume_residual, std::abs(rm[i]));
+            }
+          std::cout << "u-phi-theta, " << name << " at " << temperature
+                    << " C at its stress-free volume J_free = "
+                    << std::setprecision(4) << J_free << std::setprecision(6)
+                    << " with phi = 1: nodal forces and phi residual below "
+                       "those of a strain of 1e-9: "
+                    << (mixed_force < 195e3 * 1e-9 * 3e-4 &&
+                            volume_residual < 1389.0 * 1e-9 * 3e-4
+                          ? "yes"
+                          : "NO")
+                    << std::endl;
+        }
+    }
 
     // Adiabatic heating: uniform theta_n = 500 C, r_ext = 50 W/mm^3.
     const double r_ext = 50.0, dt = 0.01, theta_n = 500.0;

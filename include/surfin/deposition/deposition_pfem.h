@@ -61,7 +61,8 @@ namespace surfin
       remeshing::ConnectionZoneParameters  connection;
       remeshing::PointAdaptivityParameters point_adaptivity;
       transfer::TransferParameters         transfer;
-      bool                                 elastic_reference = true;
+      bool                                 elastic_reference    = true;
+      bool                                 carry_elastic_volume = true;
       // Results.
       double wetting_chord       = 0.05;
       double stopped_speed       = 1e-3;
@@ -279,6 +280,15 @@ namespace surfin
       /// volume in B_0 that the elements integrate over).
       double
       referential_volume(const std::size_t cell, const unsigned int q) const;
+      /// The temperature at quadrature point @p q of @p cell, interpolated
+      /// from its corners.
+      double
+      quadrature_temperature(const std::size_t  cell,
+                             const unsigned int q) const;
+      /// The stress-free volume ratio of quadrature point @p q of @p cell
+      /// (materials::PhaseMixture::stress_free_volume()).
+      double
+      stress_free_volume(const std::size_t cell, const unsigned int q) const;
       /// The internal energy of all elements at the points' temperatures
       /// (mJ per mm of thickness).
       double

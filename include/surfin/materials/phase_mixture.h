@@ -121,6 +121,14 @@ namespace surfin
       dealii::SymmetricTensor<2, 3> viscous_deformation;
     };
 
+    /// A stress-free volume ratio and its derivative in the temperature
+    /// (PhaseMixture::stress_free_volume()).
+    struct StressFreeVolume
+    {
+      double ratio                  = 1.0;
+      double temperature_derivative = 0.0;
+    };
+
     /**
      * The thermo-mechanical phase-transformation law of melt and solid,
      * thesis 5.1 and Algorithm 3: a purely temperature-driven melt fraction
@@ -182,6 +190,19 @@ namespace surfin
                        const double     old_temperature,
                        const double     time_step,
                        const PartState &part) const;
+
+      /**
+       * The volume ratio J at which a point of @p part at @p theta carries
+       * no volumetric stress (F = J^(1/3) I, C_v = I), and its derivative
+       * in theta: the mean of the phases' stress-free volumes (thermal
+       * expansion and transformation stretch, Algorithm 3, line 13) weighted
+       * by their stiffness xi_i K_i (harmonic in J^2). The solid stream
+       * material at plate temperature shrinks to about 0.93 of the melt's
+       * volume. The u-phi-theta element projects the volume relative to it,
+       * and the transfer carries it across a remesh.
+       */
+      StressFreeVolume
+      stress_free_volume(const double theta, const PartState &part) const;
 
       /// The referential mass density rho_0 of @p part: that of the phase
       /// it starts in (PhaseMixtureResponse::density).

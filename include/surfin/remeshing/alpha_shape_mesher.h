@@ -128,6 +128,19 @@ namespace surfin
       const std::vector<std::array<unsigned int, 2>> &constrained_edges,
       const MeshRegion region = MeshRegion::convex_hull);
 
+    /**
+     * @p constrained_edges without the pairs that cross each other with all
+     * four end points in one group of @p point_group: where a body's own
+     * previous boundary folded onto itself (the two sides of a thin needle
+     * of a free surface that a step moved through each other), those edges
+     * separate nothing any more. Crossings between groups are kept.
+     */
+    std::vector<std::array<unsigned int, 2>>
+    without_crossings_within_groups(
+      const std::vector<Point2>                      &X,
+      const std::vector<unsigned int>                &point_group,
+      const std::vector<std::array<unsigned int, 2>> &constrained_edges);
+
     /// Whether the triangle @p cell of the points @p X passes the alpha
     /// test (2.53) with @p parameters (and @p d_avg in local mode), alpha
     /// scaled by @p alpha_scale.

@@ -144,7 +144,10 @@ namespace surfin
         dealii::Tensor<2, 3> F;
         double               theta = 0.0, old_theta = 0.0;
         /// The nodal dilatation at q (mixed only) and J = det F.
-        double                            phi = 1.0, J = 1.0;
+        double phi = 1.0, J = 1.0;
+        /// The stress-free volume ratio at theta and its derivative (mixed
+        /// only: phi projects J / J_free).
+        materials::StressFreeVolume       free_volume;
         dealii::Tensor<1, 2>              grad_theta;
         double                            dV0 = 0.0;
         std::vector<dealii::Tensor<1, 2>> G;
@@ -153,6 +156,7 @@ namespace surfin
       point_state(const CellGeometry            &geometry,
                   const unsigned int             q,
                   const ThermoMechanicalHistory &history,
+                  const materials::PartState    &part,
                   const dealii::Vector<double>  &d,
                   const dealii::Vector<double>  &d_old,
                   PointState                    &state) const;

@@ -38,6 +38,15 @@ namespace surfin
       declare_parameters(dealii::ParameterHandler &prm);
       void
       parse_parameters(dealii::ParameterHandler &prm);
+
+      /// Whether output number @p output_index writes restart.bin: every
+      /// restart_every-th, and the one at the end time (@p at_end), from
+      /// which a run can go on to a later end time.
+      bool
+      writes_restart(const unsigned int output_index, const bool at_end) const
+      {
+        return at_end || output_index % restart_every == 0;
+      }
     };
 
 
@@ -104,18 +113,28 @@ namespace surfin
      * output (@p create_initial_state) with an empty history of
      * @p csv_header; history.csv then holds the state's rows. Returns the
      * path of history.csv, to which the run appends its rows.
+     *
+     * A run resumed from the restart file it wrote at its end time, with a
+     * later end time @p end_time, continues to it: its next output time,
+     * which stood at the old end, moves on by @p output_interval_at (the
+     * output interval at a time).
      */
     template <typename State>
     std::string
-    start_run(std::unique_ptr<State>      &state,
-              const RunOutputParameters   &output,
-              const std::string           &csv_header,
-              const std::function<void()> &read_restart,
-              const std::function<void()> &create_initial_state)
+    start_run(std::unique_ptr<State>                   &state,
+              const RunOutputParameters                &output,
+              const std::string                        &csv_header,
+              const std::function<void()>              &read_restart,
+              const std::function<void()>              &create_initial_state,
+              const double                              end_time,
+              const std::function<double(double time)> &output_interval_at)
     {
       if (output.resume)
         {
           read_restart();
+          if (state->next_output_time <= state->time)
+            state->next_output_time =
+              std::min(state->time + output_interval_at(state->time), end_time);
           std::cout << "Resuming at t = " << state->time << " (step "
                     << state->step << ")" << std::endl;
         }
