@@ -128,22 +128,51 @@ namespace surfin
 
 
     std::vector<std::array<unsigned int, 2>>
-    without_crossings_within_groups(
+    without_self_crossings(
       const std::vector<Point2>                      &X,
       const std::vector<unsigned int>                &point_group,
       const std::vector<std::array<unsigned int, 2>> &constrained_edges)
     {
+      // The edges that leave each point, to walk along the boundary.
+      std::unordered_map<unsigned int, std::vector<std::size_t>> leaving;
+      for (std::size_t e = 0; e < constrained_edges.size(); ++e)
+        leaving[constrained_edges[e][0]].push_back(e);
+      // Whether edge @p to follows edge @p from within three edges.
+      const auto follows = [&](const std::size_t from, const std::size_t to) {
+        std::vector<std::size_t> front = {from};
+        for (unsigned int step = 0; step < 3; ++step)
+          {
+            std::vector<std::size_t> next;
+            for (const std::size_t e : front)
+              {
+                const auto found = leaving.find(constrained_edges[e][1]);
+                if (found == leaving.end())
+                  continue;
+                for (const std::size_t f : found->second)
+                  {
+                    if (f == to)
+                      return true;
+                    next.push_back(f);
+                  }
+              }
+            front = std::move(next);
+          }
+        return false;
+      };
+      // Whether all end points of edges @p i and @p j lie in one group.
+      const auto one_group = [&](const std::size_t i, const std::size_t j) {
+        const unsigned int group = point_group[constrained_edges[i][0]];
+        for (const std::size_t e : {i, j})
+          for (const unsigned int p : constrained_edges[e])
+            if (point_group[p] != group)
+              return false;
+        return true;
+      };
       std::vector<bool> left_out(constrained_edges.size(), false);
       for_each_crossing(X,
                         constrained_edges,
                         [&](const std::size_t i, const std::size_t j) {
-                          const unsigned int group =
-                            point_group[constrained_edges[i][0]];
-                          bool within = true;
-                          for (const std::size_t e : {i, j})
-                            for (const unsigned int p : constrained_edges[e])
-                              within = within && point_group[p] == group;
-                          if (within)
+                          if (one_group(i, j) || follows(i, j) || follows(j, i))
                             left_out[i] = left_out[j] = true;
                         });
       std::vector<std::array<unsigned int, 2>> kept;

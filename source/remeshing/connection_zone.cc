@@ -114,12 +114,12 @@ namespace surfin
         }
       catch (const std::runtime_error &)
         {
-          // The melt's surface folded onto itself: its crossing edges are
-          // left out. A crossing between plate and stream (the melt run
-          // into the plate) stays a failure, which a smaller step avoids.
+          // The previous boundary crossed itself: in a fold or within one
+          // body, its crossing edges are left out. The melt run into the
+          // plate stays a failure, which a smaller step avoids.
           candidates = constrained_delaunay_cells(
             X,
-            without_crossings_within_groups(X, point_group, constrained_edges),
+            without_self_crossings(X, point_group, constrained_edges),
             region);
         }
       for (const auto &cell : candidates)

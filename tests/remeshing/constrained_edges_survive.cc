@@ -1,6 +1,7 @@
 // Constrained edges are part of the mesh even where the plain Delaunay
 // triangulation has other edges, and crossing constraints are rejected;
-// without_crossings_within_groups() leaves out those of one point group.
+// without_self_crossings() leaves out those of a fold of the boundary or of
+// one point group.
 //
 // 1. The thin quadrilateral (-1,0), (1,0), (0,0.25), (0,-0.25): the
 //    circumcircle of (-1,0), (1,0), (0,0.25) has centre (0,-1.875) and
@@ -179,18 +180,30 @@ main()
         {
           std::cout << "rejected: " << exc.what() << std::endl;
         }
-      // A body's boundary that folded onto itself loses its crossing edges;
-      // edges of two groups that cross are kept (and then rejected).
-      for (const std::vector<unsigned int> &groups :
-           {std::vector<unsigned int>{2, 2, 2, 2},
-            std::vector<unsigned int>{1, 1, 2, 2}})
-        std::cout << "crossing constraints, point groups " << groups[0]
-                  << groups[1] << groups[2] << groups[3] << ": "
-                  << without_crossings_within_groups(quadrilateral,
-                                                     groups,
-                                                     {{{0, 1}}, {{2, 3}}})
-                       .size()
-                  << " of 2 kept" << std::endl;
+      // A boundary that folded onto itself (A -> B -> C -> D, C -> D
+      // crossing A -> B at (0.36, 0.36)) loses the crossing edges of the
+      // fold, whatever the groups; crossing edges that do not follow each
+      // other (the two diagonals) are left out within one group and kept
+      // between two.
+      {
+        const std::vector<Point2>       Z   = {Point2(0, 0),
+                                               Point2(1, 1),
+                                               Point2(0.2, 0.6),
+                                               Point2(0.6, 0)};
+        const std::vector<unsigned int> one = {2, 2, 2, 2}, two = {1, 1, 2, 2};
+        std::cout
+          << "fold A-B-C-D of groups 1122: "
+          << without_self_crossings(Z, two, {{{0, 1}}, {{1, 2}}, {{2, 3}}})
+               .size()
+          << " of 3 edges kept (B-C); crossing diagonals of groups "
+             "2222: "
+          << without_self_crossings(quadrilateral, one, {{{0, 1}}, {{2, 3}}})
+               .size()
+          << " of 2 kept, of groups 1122: "
+          << without_self_crossings(quadrilateral, two, {{{0, 1}}, {{2, 3}}})
+               .size()
+          << " of 2 kept" << std::endl;
+      }
     }
   catch (const std::exception &exc)
     {

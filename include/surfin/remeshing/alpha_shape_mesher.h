@@ -129,14 +129,17 @@ namespace surfin
       const MeshRegion region = MeshRegion::convex_hull);
 
     /**
-     * @p constrained_edges without the pairs that cross each other with all
-     * four end points in one group of @p point_group: where a body's own
-     * previous boundary folded onto itself (the two sides of a thin needle
-     * of a free surface that a step moved through each other), those edges
-     * separate nothing any more. Crossings between groups are kept.
+     * @p constrained_edges (oriented boundary loops) without the pairs that
+     * cross each other where the previous boundary crossed itself: within
+     * three edges along the boundary (a fold, such as a thin needle of a
+     * free surface or the first bond of a falling melt with the plate,
+     * whose sides a step moved through each other), or with all four end
+     * points in one group of @p point_group (a body's surface run into
+     * itself). Those edges separate nothing any more. Crossings of distant
+     * parts of two groups (one body run into the other) are kept.
      */
     std::vector<std::array<unsigned int, 2>>
-    without_crossings_within_groups(
+    without_self_crossings(
       const std::vector<Point2>                      &X,
       const std::vector<unsigned int>                &point_group,
       const std::vector<std::array<unsigned int, 2>> &constrained_edges);

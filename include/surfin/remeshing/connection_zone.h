@@ -80,9 +80,9 @@ namespace surfin
      *   the largest distance of one of their corners from the centre line,
      *   and every connection element behind the front (all corners within
      *   d_max of the centre line) that passes the standard alpha test.
-     * Where the previous boundary of one group crosses itself, the crossing
-     * edges are left out (without_crossings_within_groups()); a crossing
-     * between the groups throws std::runtime_error.
+     * Where the previous boundary crossed itself in a fold or within one
+     * group, the crossing edges are left out (without_self_crossings());
+     * other crossings throw std::runtime_error.
      * The result is canonical, with its boundary extracted.
      */
     Mesh
