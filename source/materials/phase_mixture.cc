@@ -220,6 +220,24 @@ namespace surfin
                 starts_solid ? p.transformation_stretch : 1.0};
       }
 
+      /// E_sol(theta) of (5.51) in differentiated numbers, held at its value
+      /// at the melt temperature above it (PhaseMixture::solid_young_modulus).
+      template <typename Number>
+      Number
+      solid_young_modulus_of(const PhaseMixtureParameters &p,
+                             const Number                 &theta)
+      {
+        const auto &solid = p.solid;
+        return theta.val() < p.melt_temperature
+                 ? Number(solid.young_modulus +
+                          solid.young_modulus_slope *
+                            (theta - solid.young_modulus_reference_temperature))
+                 : Number(solid.young_modulus +
+                          solid.young_modulus_slope *
+                            (p.melt_temperature -
+                             solid.young_modulus_reference_temperature));
+      }
+
       /// The temperature-only part of the law: melt fraction (5.10) and its
       /// rate, the part's density and volume fractions (Algorithm 3, lines
       /// 4-11 and 27), heat capacity (5.42 without chi), conductivity
@@ -507,26 +525,15 @@ namespace surfin
     {
       using AD = Sacado::Fad::SFad<double, 1>;
       using std::sqrt;
-      using std::tanh;
-      const AD     theta(1, 0, theta_in);
-      const auto  &melt  = coefficients.melt;
-      const auto  &solid = coefficients.solid;
-      const AD     zeta  = 0.5 * (tanh(2.0 / coefficients.melt_range *
-                                  (theta - coefficients.melt_temperature)) +
-                             1.0);
-      const double rho_0 = density(part);
+      const AD              theta(1, 0, theta_in);
+      const CaloricPart<AD> c =
+        caloric_part(coefficients, theta, theta_in, 1.0, part);
       // The volumetric Kirchhoff stress of the mixture at F = J^(1/3) I and
       // C_v = I is sum_i xi_i K_i / 2 ((J / J_i)^2 - 1), zero at this J.
-      const AD E_sol =
-        theta_in < coefficients.melt_temperature
-          ? AD(solid.young_modulus +
-               solid.young_modulus_slope *
-                 (theta - solid.young_modulus_reference_temperature))
-          : AD(solid_young_modulus(coefficients.melt_temperature));
-      const AD w_sol = (1.0 - zeta) * rho_0 / solid.density * E_sol /
-                       (3.0 - 6.0 * solid.poisson_ratio);
-      const AD w_mel = zeta * rho_0 / melt.density * melt.young_modulus /
-                       (3.0 - 6.0 * melt.poisson_ratio);
+      const AD w_sol = c.xi_sol * solid_young_modulus_of(coefficients, theta) /
+                       (3.0 - 6.0 * coefficients.solid.poisson_ratio);
+      const AD w_mel = c.xi_mel * coefficients.melt.young_modulus /
+                       (3.0 - 6.0 * coefficients.melt.poisson_ratio);
       const StressFreeVolumes<AD> J =
         stress_free_volumes(coefficients, theta, part);
       const AD ratio = sqrt((w_sol + w_mel) / (w_sol / (J.solid * J.solid) +
@@ -712,12 +719,7 @@ namespace surfin
         melt.young_modulus / (2.0 + 2.0 * melt.poisson_ratio);
       const double K_mel =
         melt.young_modulus / (3.0 - 6.0 * melt.poisson_ratio);
-      const AD E_sol =
-        theta.val() < coefficients.melt_temperature
-          ? AD(solid.young_modulus +
-               solid.young_modulus_slope *
-                 (theta - solid.young_modulus_reference_temperature))
-          : AD(solid_young_modulus(coefficients.melt_temperature));
+      const AD E_sol = solid_young_modulus_of(coefficients, theta);
       const AD G_sol = E_sol / (2.0 + 2.0 * solid.poisson_ratio);
       const AD K_sol = E_sol / (3.0 - 6.0 * solid.poisson_ratio);
 
