@@ -11,7 +11,8 @@ Studies:
   adaptivity   point insertion and removal on / off (figure 5.6) at t = 0.875 ms
   mesh         stream seeds 18.75 / 12.5 / 10 um (figure 5.14)
   viscosity    melt viscosity x0.1, x1, x10 (figures 5.10-5.11)
-  velocity     impact velocity x0.5, x1, x2 (figures 5.12-5.13)
+  velocity     impact velocity x0.5, x1, x2, x5, x10 (figures 5.12-5.13; x5 and x10
+               on an 8 mm plate section)
   element      the thesis' TRI3 against the P1P1 (u-phi-theta) element, which
                does not lock under the melt's isochoric flow
 
@@ -60,8 +61,11 @@ STUDIES = {
         ("TRI3 (the thesis' element)", ["discretisation/element=TRI3"]),
         ("P1P1 (u-phi-theta)", ["discretisation/element=P1P1"]),
     ]),
+    # From x5 on the melt spreads as a sheet to a half width of 3-4 mm: those runs take an 8 mm
+    # plate section, so that the sheet does not reach its edge.
     "velocity": (0.875, [
-        (f"impact velocity x{f:g}", [f"scene/process/beam velocity={3.58 * f:g}"]) for f in (0.5, 1.0, 2.0)
+        (f"impact velocity x{f:g}", [f"scene/process/beam velocity={3.58 * f:g}"] +
+         (["scene/geometry/plate width=8"] if f >= 5 else [])) for f in (0.5, 1.0, 2.0, 5.0, 10.0)
     ]),
 }
 
@@ -104,7 +108,7 @@ def main():
     end = options.end_time or default_end
 
     rows = []
-    extent = 0.0
+    extent = height = 0.0
     fig, ax = plt.subplots(figsize=(8, 4.5))
     with tempfile.TemporaryDirectory() as tmp:
         for k, (label, settings) in enumerate(cases):
@@ -129,14 +133,15 @@ def main():
             if os.path.exists(os.path.join(folder, "solution.pvd")):
                 t, segments = outline_at(folder, end)
                 extent = max([extent] + [x for segment in segments for x, _ in segment])
+                height = max([height] + [y for segment in segments for _, y in segment])
                 for s, segment in enumerate(segments):
                     xs, ys = zip(*segment)
                     ax.plot(xs, ys, color=f"C{k}", lw=1, label=f"{label} (t = {t:g} ms)" if s == 0 else None)
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_aspect("equal")
-    # The plate section's default half width, or the widest bead.
+    # The plate section's default half width, or the widest bead; the tallest bead.
     ax.set_xlim(0, max(2.0, 1.05 * extent))
-    ax.set_ylim(-0.05, 1.1)
+    ax.set_ylim(-0.05, max(1.1, 1.05 * height))
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.legend(fontsize=8)

@@ -8,6 +8,7 @@
 #include <surfin/base/application.h>
 #include <surfin/base/input_error.h>
 #include <surfin/deposition/deposition_pfem.h>
+#include <surfin/deposition/wetting_angle.h>
 #include <surfin/solid/element_kernel.h>
 #include <surfin/solid/point_sparsity.h>
 #include <surfin/thermal/heat_balance.h>
@@ -750,13 +751,12 @@ namespace surfin
           // The contact line: a plate point followed by the bead surface.
           if (run.size() < 2 || group[run[0]] != remeshing::plate_group)
             continue;
-          const Point2 &a = X[run[0]];
-          for (unsigned int k = 1; k < run.size(); ++k)
-            {
-              const dealii::Tensor<1, 2> chord = X[run[k]] - a;
-              if (chord.norm() >= parameters.wetting_chord)
-                return std::atan2(chord[1], -chord[0]) * 180.0 / M_PI;
-            }
+          std::vector<Point2> surface;
+          for (const unsigned int p : run)
+            surface.push_back(X[p]);
+          const double angle = wetting_angle(surface, parameters.wetting_flank);
+          if (angle >= 0.0)
+            return angle;
         }
       return -1.0;
     }

@@ -220,14 +220,15 @@ namespace surfin
 
       prm.enter_subsection("results");
       {
-        prm.declare_entry("wetting chord",
-                          "0.05",
+        prm.declare_entry("wetting flank length",
+                          "0.1",
                           Patterns::Double(0),
-                          "Length (mm) of the chord along the bead surface "
-                          "from the contact line whose angle with the plate "
-                          "is reported as the wetting angle (a few seeds, so "
-                          "that the connection elements at the contact line "
-                          "do not decide it).");
+                          "Length (mm) of the bead flank from the contact "
+                          "line through whose surface points a straight line "
+                          "is fitted; its angle with the plate is reported as "
+                          "the wetting angle (several seeds, so that neither "
+                          "the connection elements at the contact line nor "
+                          "one rough point decide it).");
         prm.declare_entry("stopped speed",
                           "1e-3",
                           Patterns::Double(0),
@@ -343,7 +344,7 @@ namespace surfin
         carry_elastic_volume = prm.get_bool("carry elastic volume");
       });
       in_subsection(prm, "results", [&]() {
-        wetting_chord       = get_positive_double(prm, "wetting chord");
+        wetting_flank       = get_positive_double(prm, "wetting flank length");
         stopped_speed       = get_positive_double(prm, "stopped speed");
         solidified_fraction = get_positive_double(prm, "solidified fraction");
       });

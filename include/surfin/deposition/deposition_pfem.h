@@ -64,7 +64,7 @@ namespace surfin
       bool                                 elastic_reference    = true;
       bool                                 carry_elastic_volume = true;
       // Results.
-      double wetting_chord       = 0.05;
+      double wetting_flank       = 0.1;
       double stopped_speed       = 1e-3;
       double solidified_fraction = 1e-4;
 
@@ -265,11 +265,9 @@ namespace surfin
       bead_outline() const;
       /**
        * The wetting angle at the contact line, through the bead: where the
-       * boundary loop passes from the plate surface onto the bead (plate
-       * point a, then stream points), the angle between the plate surface
-       * under the bead (-x) and the chord from a to the first bead surface
-       * point at least the wetting chord length away (90 degrees: a vertical
-       * bead flank, above 90: overhanging). -1 without a contact line.
+       * boundary loop passes from the plate surface onto the bead, the
+       * wetting_angle() of the bead surface from there over the wetting
+       * flank length. -1 without a contact line.
        */
       double
       bead_wetting_angle() const;
