@@ -64,8 +64,9 @@ STUDIES = {
     # From x5 on the melt spreads as a sheet to a half width of 3-4 mm: those runs take an 8 mm
     # plate section, so that the sheet does not reach its edge.
     "velocity": (0.875, [
-        (f"impact velocity x{f:g}", [f"scene/process/beam velocity={3.58 * f:g}"] +
-         (["scene/geometry/plate width=8"] if f >= 5 else [])) for f in (0.5, 1.0, 2.0, 5.0, 10.0)
+        (f"impact velocity x{f:g}" + (" (8 mm plate)" if f >= 5 else ""),
+         [f"scene/process/beam velocity={3.58 * f:g}"] + (["scene/geometry/plate width=8"] if f >= 5 else []))
+        for f in (0.5, 1.0, 2.0, 5.0, 10.0)
     ]),
 }
 
