@@ -42,6 +42,12 @@ def plot_fields(folder, window):
     for ax, field, cmap in zip(axes, ("melt_fraction", "temperature"), ("coolwarm", "inferno")):
         values = arrays[field][cells].mean(axis=1)
         mesh = PolyCollection(points[cells], array=values, cmap=cmap, edgecolors="k", linewidths=0.1)
+        # Fixed scales where the field is (nearly) uniform, as in the cooled bead: the melt fraction
+        # over [0, 1], the temperature over at least 10 K.
+        if field == "melt_fraction":
+            mesh.set_clim(0.0, 1.0)
+        else:
+            mesh.set_clim(values.min(), max(values.max(), values.min() + 10.0))
         ax.add_collection(mesh)
         ax.autoscale()
         if window:
