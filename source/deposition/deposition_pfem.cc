@@ -70,6 +70,33 @@ namespace surfin
         if (failed)
           throw StepFailure(message);
       }
+
+
+      /// The largest |F_step - I| (Frobenius) over the cells of @p mesh,
+      /// F_step the deformation of each cell's vertex triangle from @p from
+      /// to @p to.
+      double
+      largest_cell_deformation(const remeshing::Mesh     &mesh,
+                               const std::vector<Point2> &from,
+                               const std::vector<Point2> &to)
+      {
+        double largest = 0.0;
+        for (const auto &cell : mesh.cells)
+          {
+            dealii::Tensor<2, 2> edges_from, edges_to;
+            for (unsigned int e = 0; e < 2; ++e)
+              for (unsigned int c = 0; c < 2; ++c)
+                {
+                  edges_from[c][e] = from[cell[e + 1]][c] - from[cell[0]][c];
+                  edges_to[c][e]   = to[cell[e + 1]][c] - to[cell[0]][c];
+                }
+            const dealii::Tensor<2, 2> F =
+              edges_to * dealii::invert(edges_from);
+            largest = std::max(largest,
+                               (F - dealii::unit_symmetric_tensor<2>()).norm());
+          }
+        return largest;
+      }
     } // namespace
 
 
@@ -549,7 +576,8 @@ namespace surfin
       s.results.surface_heat_loss += surface_loss_rate * dt;
       s.results.sink_heat += sink_rate * dt;
 
-      auto &cloud = s.cloud;
+      auto                     &cloud        = s.cloud;
+      const std::vector<Point2> X_step_start = cloud.X;
       for (unsigned int p = 0; p < cloud.size(); ++p)
         if (point_dofs[p][0] != invalid_dof)
           {
@@ -565,6 +593,8 @@ namespace surfin
             if (parameters.element.mixed)
               cloud.phi[p] = solution[point_dofs[p][phi_component]];
           }
+      step_deformation =
+        largest_cell_deformation(s.mesh, X_step_start, cloud.X);
 
       if (!parameters.remesh)
         {

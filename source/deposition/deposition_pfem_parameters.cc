@@ -118,6 +118,16 @@ namespace surfin
                           Patterns::Integer(1),
                           "A step that converges in at most this many Newton "
                           "iterations doubles dt for the next one.");
+        prm.declare_entry(
+          "maximum step deformation",
+          "0",
+          Patterns::Double(0),
+          "The next dt is at most the one at which the largest deformation "
+          "of a cell in a step, |F_step - I| of its vertex triangle, reaches "
+          "this, extrapolated linearly from the last step (0: no limit). A "
+          "cell that inverts in a step fails it (J <= 0); the limit keeps dt "
+          "below where that happens, while a rigidly moving body (the "
+          "falling stream) does not limit it.");
         prm.declare_entry("stop after steps",
                           "0",
                           Patterns::Integer(0),
@@ -289,7 +299,8 @@ namespace surfin
         minimum_time_step      = get_positive_double(prm, "minimum time step");
         maximum_time_step      = get_positive_double(prm, "maximum time step");
         easy_newton_iterations = prm.get_integer("easy iterations");
-        stop_after_steps       = prm.get_integer("stop after steps");
+        maximum_step_deformation = prm.get_double("maximum step deformation");
+        stop_after_steps         = prm.get_integer("stop after steps");
         require_parameter(output_interval <= end_time,
                           "output interval",
                           "must not exceed the end time");

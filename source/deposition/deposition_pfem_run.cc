@@ -27,7 +27,7 @@ namespace surfin
         "max_melt_fraction,max_speed,bead_half_width,bead_height,"
         "wetting_angle,n_points_inserted,n_points_removed,stream_mass,"
         "connection_mass,internal_energy,external_heat,surface_heat_loss,"
-        "sink_heat\n";
+        "sink_heat,step_deformation\n";
 
       // Bumped whenever the layout of the state changes (04: the points'
       // stress rate).
@@ -126,6 +126,11 @@ namespace surfin
         s.n_newton += iterations;
         if (iterations <= parameters.easy_newton_iterations)
           s.dt = std::min(2.0 * dt, parameters.maximum_time_step);
+        if (parameters.maximum_step_deformation > 0.0 &&
+            step_deformation * s.dt > parameters.maximum_step_deformation * dt)
+          s.dt = std::max(parameters.minimum_time_step,
+                          dt * parameters.maximum_step_deformation /
+                            step_deformation);
 
         // What the step reached.
         const auto melt_fraction   = nodal_melt_fraction();
@@ -183,7 +188,7 @@ namespace surfin
             << remeshed.n_removed << ',' << r.stream_mass << ','
             << r.connection_mass << ',' << r.internal_energy << ','
             << r.external_heat << ',' << r.surface_heat_loss << ','
-            << r.sink_heat << '\n';
+            << r.sink_heat << ',' << step_deformation << '\n';
         s.csv_rows += row.str();
         std::ofstream(csv_file, std::ios::app) << row.str();
 

@@ -43,11 +43,12 @@ namespace surfin
       /// (from time, interval) pairs, increasing in time: the output
       /// interval from that time on.
       std::vector<std::pair<double, double>> output_interval_changes;
-      double                                 initial_time_step      = 1e-3;
-      double                                 minimum_time_step      = 1e-7;
-      double                                 maximum_time_step      = 1.0;
-      unsigned int                           easy_newton_iterations = 4;
-      unsigned int                           stop_after_steps       = 0;
+      double                                 initial_time_step        = 1e-3;
+      double                                 minimum_time_step        = 1e-7;
+      double                                 maximum_time_step        = 1.0;
+      unsigned int                           easy_newton_iterations   = 4;
+      double                                 maximum_step_deformation = 0.0;
+      unsigned int                           stop_after_steps         = 0;
       // Newton.
       unsigned int max_newton_iterations  = 15;
       double       relative_tolerance     = 1e-8;
@@ -217,6 +218,9 @@ namespace surfin
       /// At the last assembly: the heat flow out through convection and
       /// radiation, and out through the fixed temperatures (W per mm).
       double surface_loss_rate = 0.0, sink_rate = 0.0;
+      /// The largest |F_step - I| of a cell in the last accepted step (its
+      /// points' motion in the step, before the remesh).
+      double step_deformation = 0.0;
       /// The history at the end of the last step at its quadrature points,
       /// waiting for the transfer.
       transfer::QuadratureStates old_states;
