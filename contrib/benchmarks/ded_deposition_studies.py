@@ -110,7 +110,9 @@ def main():
 
     rows = []
     extent = height = 0.0
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    # The whole bead above, and below the contact with the plate with y stretched: the holes of
+    # the connection zone (figure 5.5) and the wetting angle are decided there.
+    fig, (ax, ax_contact) = plt.subplots(2, 1, figsize=(8, 7), gridspec_kw={"height_ratios": [2, 1]})
     with tempfile.TemporaryDirectory() as tmp:
         for k, (label, settings) in enumerate(cases):
             folder = os.path.join(tmp, str(k))
@@ -138,6 +140,7 @@ def main():
                 for s, segment in enumerate(segments):
                     xs, ys = zip(*segment)
                     ax.plot(xs, ys, color=f"C{k}", lw=1, label=f"{label} (t = {t:g} ms)" if s == 0 else None)
+                    ax_contact.plot(xs, ys, color=f"C{k}", lw=1)
     ax.axhline(0.0, color="k", lw=0.5)
     ax.set_aspect("equal")
     # The plate section's default half width, or the widest bead; the tallest bead.
@@ -146,6 +149,12 @@ def main():
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.legend(fontsize=8)
+    ax_contact.axhline(0.0, color="k", lw=0.5)
+    ax_contact.set_xlim(ax.get_xlim())
+    ax_contact.set_ylim(-0.02, 0.15)
+    ax_contact.set_xlabel("x (mm)")
+    ax_contact.set_ylabel("y (mm), stretched")
+    ax_contact.set_title("at the plate", fontsize=9)
     common = f" ({', '.join(options.common)})" if options.common else ""
     ax.set_title(f"elliptical stream, {options.study} study{common}: bead outlines", fontsize=10)
     fig.tight_layout()
