@@ -15,6 +15,42 @@ execute_process(COMMAND id -u OUTPUT_VARIABLE _user_id
 if(_user_id STREQUAL "0")
   list(APPEND DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root)
 endif()
+# Every unit test of a directory parses the same deal.II and surfin headers,
+# which is most of its compile time (8 of 11 s for a solver test), and ctest
+# compiles each test program as part of running it. The directory's common
+# headers are therefore precompiled once, with the library (so that no two
+# tests running in parallel build them), and every test target reuses them.
+function(surfin_pickup_tests)
+  deal_ii_pickup_tests()
+  if(NOT ARGN)
+    return()
+  endif()
+  get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(_headers_target ${_category}.precompiled_headers)
+  set(_source ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cc)
+  file(WRITE ${_source} "")
+  add_library(${_headers_target} OBJECT ${_source})
+  deal_ii_setup_target(${_headers_target} RELEASE)
+  target_link_libraries(${_headers_target} ${TEST_LIBRARIES})
+  # The same definitions as deal_ii_pickup_tests gives each test target, so
+  # that the compiler accepts the precompiled headers.
+  set_property(TARGET ${_headers_target} APPEND PROPERTY COMPILE_DEFINITIONS
+    SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    TESTING_ENVIRONMENT=${TESTING_ENVIRONMENT})
+  target_precompile_headers(${_headers_target} PRIVATE ${ARGN})
+  get_property(_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(_target ${_targets})
+    if(_target MATCHES "^${_category}\\..*\\.release$")
+      target_precompile_headers(${_target} REUSE_FROM ${_headers_target})
+      # The harness' empty guard file would only spend time loading them.
+      get_target_property(_short_name ${_target} OUTPUT_NAME)
+      set_source_files_properties(
+        ${CMAKE_CURRENT_BINARY_DIR}/${_short_name}/interrupt_guard.cc
+        PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
+  endforeach()
+endfunction()
+
 foreach(_module ${SURFIN_MODULES})
   add_subdirectory(${_module})
 endforeach()

@@ -1,1 +1,3 @@
-deal_ii_pickup_tests()
+surfin_pickup_tests(
+  <surfin/deposition/deposition_pfem.h>
+  <surfin/base/application.h>)

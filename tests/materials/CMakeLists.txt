@@ -1,1 +1,3 @@
-deal_ii_pickup_tests()
+surfin_pickup_tests(
+  <surfin/materials/j2_plasticity.h>
+  <surfin/materials/phase_mixture.h>)

@@ -1,1 +1,4 @@
-deal_ii_pickup_tests()
+surfin_pickup_tests(
+  <surfin/remeshing/alpha_shape_mesher.h>
+  <surfin/remeshing/point_adaptivity.h>
+  <deal.II/base/parameter_handler.h>)

@@ -1,1 +1,13 @@
-deal_ii_pickup_tests()
+surfin_pickup_tests(
+  <surfin/solid/pfem_solid.h>
+  <surfin/base/application.h>
+  <deal.II/base/quadrature_lib.h>
+  <deal.II/dofs/dof_handler.h>
+  <deal.II/fe/fe_q.h>
+  <deal.II/fe/fe_simplex_p.h>
+  <deal.II/fe/fe_system.h>
+  <deal.II/fe/fe_values.h>
+  <deal.II/grid/grid_generator.h>
+  <deal.II/grid/tria.h>
+  <deal.II/lac/dynamic_sparsity_pattern.h>
+  <deal.II/lac/sparse_matrix.h>)

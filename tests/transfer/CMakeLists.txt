@@ -1,1 +1,2 @@
-deal_ii_pickup_tests()
+surfin_pickup_tests(
+  <surfin/transfer/state_transfer.h>)
