@@ -14,7 +14,9 @@ tool, the cost of each run) and three PNGs: the friction against the cycles
 the wear-depth maps after 10k cycles (figure 3.18).
 
 Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
-       [--element-size 0.025] [--cycles-per-passover 5000] [--processes 1]"""
+       [--element-size 0.025] [--cycles-per-passover 5000] [--processes 1]
+       [--tool-wear swept|periodic]
+With --tool-wear the files carry its name (the scene's setting otherwise)."""
 import argparse
 import glob
 import os
@@ -48,7 +50,8 @@ def run(args, folder, law, settings):
                     settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
                                 "wear/target cycles=10001",
                                 f"wear/max cycles per passover={args.cycles_per_passover}",
-                                "output/print timing=false"],
+                                "output/print timing=false"]
+                    + ([f"wear/tool wear={args.tool_wear}"] if args.tool_wear else []),
                     mpirun(args.processes) if args.processes > 1 else ())
     if not run["history"]:
         return {"history": None, "failure": run["error"]}
@@ -65,6 +68,7 @@ def main():
     parser.add_argument("--element-size", type=float, default=0.025)
     parser.add_argument("--cycles-per-passover", type=float, default=5000)
     parser.add_argument("--processes", type=int, default=1)
+    parser.add_argument("--tool-wear", choices=["swept", "periodic"])
     args = parser.parse_args()
 
     results = {}
@@ -75,7 +79,7 @@ def main():
             print(direction, law, r["history"] and r["history"]["m"], r["failure"], flush=True)
     completed = {key: r for key, r in results.items() if r["history"]}
 
-    tag = f"{1000 * args.element_size:g}um"
+    tag = f"{1000 * args.element_size:g}um" + (f"_{args.tool_wear}" if args.tool_wear else "")
     stem = os.path.join(ROOT, "doc", "benchmarks", "wear_runover_scarab_study")
     styles = {"0 deg": "o-", "30 deg": "s--", "flat": "^:"}
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
@@ -130,7 +134,8 @@ def main():
                 "`parameter_files/wear_runover/scarab_honeycomb_3d.prm` (t_ext = 1250 MPa, DP600 Swift sheet, "
                 "combined friction mu = 0.15, m = 0.34, K = 1e-9 mm^2/N), "
                 f"`sheet/element size = {args.element_size}`, at most {args.cycles_per_passover:g} cycles per "
-                f"passover, {args.processes} MPI process(es). m_bar = F_x / (A k_f) with k_f = 89.75 MPa, "
+                f"passover, {args.processes} MPI process(es)"
+                + (f", `wear/tool wear = {args.tool_wear}`" if args.tool_wear else "") + ". m_bar = F_x / (A k_f) with k_f = 89.75 MPa, "
                 "mu_bar = mu_x = F_x / F_N, over the drag window [1, 2] lambda.\n\n"
                 "| direction | Archard law | m_bar at 0 cycles | m_bar at the last passover | mu_bar at 0 | "
                 "mu_bar at the last passover | "

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace surfin
 {
@@ -465,11 +466,16 @@ namespace surfin
 
     template <int dim>
     ToolSurface<dim>::ToolSurface(const ToolSurfaceParameters &parameters,
-                                  const double                 grid_spacing)
+                                  const double                 grid_spacing,
+                                  const bool                   whole_periods,
+                                  const double                 sampling_spacing)
         : prm(parameters)
         , length(3.0 * parameters.period_x())
     {
-      n_x = static_cast<unsigned int>(std::ceil(length / grid_spacing));
+      n_x = whole_periods
+              ? 3 * static_cast<unsigned int>(
+                      std::ceil(parameters.period_x() / grid_spacing - 1e-9))
+              : static_cast<unsigned int>(std::ceil(length / grid_spacing));
       h_x = length / n_x;
       if (dim == 3)
         {
@@ -491,16 +497,18 @@ namespace surfin
             sampled = *parameters.measured;
           else
             {
-              // Nodes at most grid_spacing apart (a period that is a whole
+              const double spacing =
+                sampling_spacing > 0.0 ? sampling_spacing : grid_spacing;
+              // Nodes at most sampling spacing apart (a period that is a whole
               // number of spacings up to round-off takes that number).
               sampled.n_x =
                 std::max(4u,
-                         static_cast<unsigned int>(std::ceil(
-                           parameters.period_x() / grid_spacing - 1e-9)));
+                         static_cast<unsigned int>(
+                           std::ceil(parameters.period_x() / spacing - 1e-9)));
               sampled.n_z =
                 std::max(4u,
-                         static_cast<unsigned int>(std::ceil(
-                           parameters.period_z() / grid_spacing - 1e-9)));
+                         static_cast<unsigned int>(
+                           std::ceil(parameters.period_z() / spacing - 1e-9)));
               sampled.dx = parameters.period_x() / sampled.n_x;
               sampled.dz = parameters.period_z() / sampled.n_z;
               for (unsigned int k = 0; k < sampled.n_z; ++k)
@@ -624,6 +632,27 @@ namespace surfin
 
 
     template <int dim>
+    double
+    ToolSurface<dim>::lowering_of_highest_point() const
+    {
+      const unsigned int samples         = 4;
+      double             highest_initial = -std::numeric_limits<double>::max();
+      double             highest         = -std::numeric_limits<double>::max();
+      for (unsigned int i = 0; i < samples * n_x; ++i)
+        for (unsigned int k = 0; k < (dim == 3 ? samples * n_z : 1); ++k)
+          {
+            SurfacePoint xi;
+            xi[0] = i * h_x / samples;
+            if (dim == 3)
+              xi[dim - 2] = k * h_z / samples;
+            highest_initial = std::max(highest_initial, initial_height(xi, 0));
+            highest         = std::max(highest, height(xi));
+          }
+      return highest_initial - highest;
+    }
+
+
+    template <int dim>
     typename ToolSurface<dim>::SurfacePoint
     ToolSurface<dim>::surface_coordinates(const dealii::Point<dim> &x)
     {
@@ -657,6 +686,22 @@ namespace surfin
       if (dim == 3)
         xi[dim - 2] = (i % n_z) * h_z;
       return xi;
+    }
+
+
+    template <int dim>
+    std::vector<double>
+    ToolSurface<dim>::repeat_middle_period(
+      const std::vector<double> &nodal) const
+    {
+      AssertThrow(n_x % 3 == 0 && nodal.size() == n_grid_nodes(),
+                  dealii::ExcMessage("the wear grid has no whole periods"));
+      const unsigned int  n_period = n_x / 3;
+      std::vector<double> repeated(nodal.size());
+      for (unsigned int ix = 0; ix <= n_x; ++ix)
+        for (unsigned int k = 0; k < n_z; ++k)
+          repeated[ix * n_z + k] = nodal[(n_period + ix % n_period) * n_z + k];
+      return repeated;
     }
 
 

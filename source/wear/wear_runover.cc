@@ -98,7 +98,9 @@ namespace surfin
       tool_surface =
         std::make_unique<ToolSurface<dim>>(parameters.tool,
                                            parameters.grid_spacing_factor *
-                                             parameters.element_size);
+                                             parameters.element_size,
+                                           parameters.periodic_tool_wear,
+                                           0.5 * parameters.element_size);
       material =
         std::make_unique<materials::SolidMaterial>(parameters.material);
       element = std::make_unique<solid::FBarElement<dim>>(*material);
@@ -150,6 +152,7 @@ namespace surfin
       dealii::GridGenerator::subdivided_hyper_rectangle(
         triangulation, steps, p1, p2, true);
       initial_vertices = triangulation.get_vertices();
+      grid_vertices    = initial_vertices;
 
       // Equal contiguous ranges of cells: the mesh is numbered x fastest and
       // z (3d) or y (2d) slowest, so the ranges are slabs, and the
@@ -402,7 +405,23 @@ namespace surfin
     void
     WearRunover<dim>::reset_sheet()
     {
-      if (sheet_rezoned)
+      bool moved = false;
+      if (parameters.periodic_tool_wear)
+        {
+          // The periodic wear lowers the whole tool (swept wear leaves the
+          // tool under the sheet's start as it was): the sheet starts on
+          // the highest point of the worn surface, as it did on the new one.
+          const double lowering = tool_surface->lowering_of_highest_point();
+          if (lowering != sheet_lowering)
+            {
+              initial_vertices = grid_vertices;
+              for (auto &X : initial_vertices)
+                X[1] -= lowering;
+              sheet_lowering = lowering;
+              moved          = true;
+            }
+        }
+      if (sheet_rezoned || moved)
         {
           for (const auto &cell : triangulation.active_cell_iterators())
             for (const unsigned int v : cell->vertex_indices())
@@ -1910,12 +1929,12 @@ namespace surfin
 
           // (3.34): the upscaling factor M keeps M max V_W <= delta_max l_e.
           std::vector<double> depth(nodal_volume.size());
-          double              max_depth = 0.0;
           for (unsigned int i = 0; i < depth.size(); ++i)
-            {
-              depth[i]  = nodal_volume[i] / tool_surface->grid_node_area(i);
-              max_depth = std::max(max_depth, depth[i]);
-            }
+            depth[i] = nodal_volume[i] / tool_surface->grid_node_area(i);
+          if (parameters.periodic_tool_wear)
+            depth = tool_surface->repeat_middle_period(depth);
+          const double max_depth =
+            *std::max_element(depth.begin(), depth.end());
           const double remaining =
             std::round(parameters.target_cycles - cycles);
           double M = remaining;

@@ -170,6 +170,19 @@ namespace surfin
                         "whole target (the scarab scene: 1e-5 mm in 10k "
                         "cycles), this sets how often the friction of the "
                         "wearing tool is measured.");
+      prm.declare_entry(
+        "tool wear",
+        "swept",
+        dealii::Patterns::Selection("swept|periodic"),
+        "What a passover's wear does to the tool's 3 lambda. swept (the "
+        "thesis): every tool point keeps the wear the sheet left on it; only "
+        "the middle period is passed over by the whole sheet cut-out, so the "
+        "tool wears as a trapezoid and is no longer lambda-periodic while the "
+        "sheet is, which opens contact at the periodic boundary as the wear "
+        "grows. periodic: the middle period's wear is applied to all three "
+        "periods, so the tool stays periodic, as a long tool under a long "
+        "sheet does; the tool's worn volume is then three times the middle "
+        "period's, not the sum of the contact contributions.");
       prm.declare_entry("target cycles",
                         "300000",
                         dealii::Patterns::Double(),
@@ -183,7 +196,11 @@ namespace surfin
       prm.declare_entry("grid spacing factor",
                         "0.5",
                         dealii::Patterns::Double(),
-                        "Spacing of the tool's wear grid over l_e.");
+                        "Spacing of the tool's wear grid over l_e. In 3d a "
+                        "grid finer than the sheet's contact faces (contact "
+                        "element factor) deposits even a uniform wear in "
+                        "stripes along the sliding. The honeycomb's h_0 is "
+                        "sampled at l_e / 2 whatever this is.");
       prm.leave_subsection();
 
       prm.enter_subsection("solver");
@@ -376,6 +393,7 @@ namespace surfin
                             ")");
         max_cycles_per_passover = prm.get_double("max cycles per passover");
         max_passovers           = prm.get_integer("max passovers");
+        periodic_tool_wear      = prm.get("tool wear") == "periodic";
         grid_spacing_factor = get_positive_double(prm, "grid spacing factor");
         require_parameter(archard_law == ArchardLaw::dissipation ||
                             friction.type ==

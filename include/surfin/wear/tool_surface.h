@@ -97,7 +97,7 @@ namespace surfin
      * h_0 is analytical for the sinusoid and the flat tool. The honeycomb's
      * h_0 has ridges (kinks) where neighbouring dimples meet, which the
      * contact's closest-point projection cannot take: it is sampled on a
-     * grid over one period (the wear grid's spacing, periodic in x and z)
+     * grid over one period (the sampling spacing, periodic in x and z)
      * and interpolated C1 like the wear, which rounds the ridges over one
      * grid spacing. A measured surface is such a grid from its file.
      */
@@ -107,8 +107,14 @@ namespace surfin
     public:
       using SurfacePoint = dealii::Point<dim - 1>;
 
+      /// A wear grid of at most @p grid_spacing; with @p whole_periods its
+      /// cells along x are a multiple of 3, so that nodes lie at lambda and
+      /// 2 lambda (needed by repeat_middle_period()). The honeycomb's h_0 is
+      /// sampled at most @p sampling_spacing apart (0: the grid spacing).
       ToolSurface(const ToolSurfaceParameters &parameters,
-                  const double                 grid_spacing);
+                  const double                 grid_spacing,
+                  const bool                   whole_periods    = false,
+                  const double                 sampling_spacing = 0.0);
 
       double
       height(const SurfacePoint &xi) const;
@@ -120,6 +126,12 @@ namespace surfin
       /// The largest initial height (the sheet starts on it).
       double
       top() const;
+
+      /// How far the wear has lowered the surface's highest point: the
+      /// largest h_0 less the largest h, both sampled on a grid four times
+      /// finer than the wear grid (0 on the new tool).
+      double
+      lowering_of_highest_point() const;
 
       /// The surface point xi of a point @p x of space (drops y).
       static SurfacePoint
@@ -172,6 +184,12 @@ namespace surfin
       {
         return wear_depth_values;
       }
+      /// @p nodal (a value per grid node) with the values of the middle
+      /// period [lambda, 2 lambda) repeated over the three periods. Needs a
+      /// grid built with whole_periods.
+      std::vector<double>
+      repeat_middle_period(const std::vector<double> &nodal) const;
+
       /// Adds @p increment (depth per node) to the wear depth.
       void
       add_wear(const std::vector<double> &increment);

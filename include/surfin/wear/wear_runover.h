@@ -76,6 +76,7 @@ namespace surfin
       double       maximum_depth_ratio     = 0.02;
       double       target_cycles           = 300000.0;
       double       max_cycles_per_passover = 0.0;
+      bool         periodic_tool_wear      = false;
       unsigned int max_passovers           = 1000;
       double       grid_spacing_factor     = 0.5;
 
@@ -254,6 +255,10 @@ namespace surfin
       /// current configuration.
       std::vector<dealii::Point<dim>> initial_vertices;
       bool                            sheet_rezoned = false;
+      /// The vertices of make_grid(), and how far initial_vertices lie
+      /// below them (periodic tool wear lowers the whole tool).
+      std::vector<dealii::Point<dim>> grid_vertices;
+      double                          sheet_lowering = 0.0;
       dealii::FESystem<dim>           fe;
       dealii::DoFHandler<dim>         dof_handler;
 
