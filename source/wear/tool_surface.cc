@@ -246,6 +246,14 @@ namespace surfin
                         "experiment used a 20 um deep variant; the simulated "
                         "depth is not in its text.");
       prm.declare_entry(
+        "sampling spacing",
+        "0",
+        dealii::Patterns::Double(0.0),
+        "Largest spacing of the samples of h_0 over one period (mm), which "
+        "are interpolated C1 and so round the ridges over one spacing; 0: "
+        "half the sheet's element size. At l_e = 25 um the first 0 deg "
+        "scarab passover gave m_bar 2.495 with 12.5 um and 2.181 with 20 um.");
+      prm.declare_entry(
         "pitch",
         "0.14",
         dealii::Patterns::Double(),
@@ -337,9 +345,10 @@ namespace surfin
                         "z-invariant (is " +
                           prm.get("sliding angle") + "); set dimension = 3");
       in_subsection(prm, "honeycomb", [&]() {
-        cutter_diameter = get_positive_double(prm, "cutter diameter");
-        dimple_depth    = get_positive_double(prm, "dimple depth");
-        pitch           = get_positive_double(prm, "pitch");
+        cutter_diameter  = get_positive_double(prm, "cutter diameter");
+        dimple_depth     = get_positive_double(prm, "dimple depth");
+        pitch            = get_positive_double(prm, "pitch");
+        sampling_spacing = prm.get_double("sampling spacing");
         if (shape == "honeycomb")
           {
             require_parameter(dimple_depth <= 0.5 * cutter_diameter,
@@ -497,8 +506,10 @@ namespace surfin
             sampled = *parameters.measured;
           else
             {
-              const double spacing =
-                sampling_spacing > 0.0 ? sampling_spacing : grid_spacing;
+              const double spacing = parameters.sampling_spacing > 0.0
+                                       ? parameters.sampling_spacing
+                                     : sampling_spacing > 0.0 ? sampling_spacing
+                                                              : grid_spacing;
               // Nodes at most sampling spacing apart (a period that is a whole
               // number of spacings up to round-off takes that number).
               sampled.n_x =

@@ -15,9 +15,15 @@
 //    is minus two spherical caps, pi t^2 (3 R - t) / 3 each, over the
 //    cut-out's area, within 1 %;
 //  - its top is the unmilled surface where land is left (p = 0.14 mm) and
-//    below it where the hexagons are complete (p = 0.125 mm < sqrt(3) a).
+//    below it where the hexagons are complete (p = 0.125 mm < sqrt(3) a);
+//  - h_0 is sampled at 'honeycomb/sampling spacing', else at the spacing
+//    the constructor is given, else at the wear grid's: the three ways to
+//    ask for 20 um samples on a 5 um wear grid give the same surface, and
+//    20 um samples round the ridges more than 5 um ones (the ridge between
+//    two neighbours lies lower).
 #include <surfin/wear/tool_surface.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -150,5 +156,34 @@ main()
          "complete hexagons (p = 0.125): "
       << yes(with_land.top() == 0.0 && complete.top() < 0.0) << '\n';
   std::cout << "top of the complete hexagons " << complete.top() << " mm"
+            << std::endl;
+
+  ToolSurfaceParameters coarse = honeycomb(0.14, 0.0);
+  coarse.sampling_spacing      = 0.02;
+  const ToolSurface<3> by_parameter(coarse, 0.005),
+    by_argument(honeycomb(0.14, 0.0), 0.005, false, 0.02),
+    by_grid(honeycomb(0.14, 0.0), 0.02);
+  std::mt19937                           sampling_random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double                                 difference = 0.0;
+  for (unsigned int i = 0; i < 200; ++i)
+    {
+      const dealii::Point<2> xi(0.42 * unit(sampling_random),
+                                0.2425 * unit(sampling_random));
+      difference =
+        std::max({difference,
+                  std::abs(by_parameter.height(xi) - by_grid.height(xi)),
+                  std::abs(by_argument.height(xi) - by_grid.height(xi))});
+    }
+  // The ridge between the dimples at x = 0 and x = p, on the row z = 0.
+  const dealii::Point<2> ridge_point(0.5 * p, 0.0);
+  out << "20 um samples asked for by parameter, by argument and by the wear "
+         "grid: the same surface (to 1e-15 mm): "
+      << yes(difference <= 1e-15)
+      << "; its ridge lower than with 5 um samples: "
+      << yes(by_grid.height(ridge_point) < with_land.height(ridge_point))
+      << '\n';
+  std::cout << "ridge at 5 um samples " << with_land.height(ridge_point)
+            << " mm, at 20 um " << by_grid.height(ridge_point) << " mm"
             << std::endl;
 }

@@ -41,6 +41,9 @@ namespace surfin
       double cutter_diameter = 0.3;
       double dimple_depth    = 0.02;
       double pitch           = 0.14;
+      /// Spacing of the samples of h_0 (mm); 0: half the sheet's element
+      /// size (the value the ToolSurface constructor is given).
+      double sampling_spacing = 0.0;
       /// The measured surface (subsection "measured surface"), read and
       /// cropped to one period when the parameters are parsed.
       std::shared_ptr<const Topography> measured;
@@ -110,7 +113,8 @@ namespace surfin
       /// A wear grid of at most @p grid_spacing; with @p whole_periods its
       /// cells along x are a multiple of 3, so that nodes lie at lambda and
       /// 2 lambda (needed by repeat_middle_period()). The honeycomb's h_0 is
-      /// sampled at most @p sampling_spacing apart (0: the grid spacing).
+      /// sampled at most parameters.sampling_spacing apart; where that is 0,
+      /// @p sampling_spacing; where both are 0, the grid spacing.
       ToolSurface(const ToolSurfaceParameters &parameters,
                   const double                 grid_spacing,
                   const bool                   whole_periods    = false,
