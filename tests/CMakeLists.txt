@@ -28,7 +28,9 @@ function(surfin_pickup_tests)
   get_filename_component(_category ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   set(_headers_target ${_category}.precompiled_headers)
   set(_source ${CMAKE_CURRENT_BINARY_DIR}/precompiled_headers.cc)
-  file(WRITE ${_source} "")
+  # Written only when its content changes, so that make does not compile it
+  # again after every cmake run.
+  file(CONFIGURE OUTPUT ${_source} CONTENT "")
   add_library(${_headers_target} OBJECT ${_source})
   deal_ii_setup_target(${_headers_target} RELEASE)
   target_link_libraries(${_headers_target} ${TEST_LIBRARIES})
