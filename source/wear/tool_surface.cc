@@ -175,23 +175,41 @@ namespace surfin
         along_x ? std::array<double, 2>{{0.5 * p, 0.5 * std::sqrt(3.0) * p}}
                 : std::array<double, 2>{{0.5 * std::sqrt(3.0) * p, 0.5 * p}};
       // The lattice coordinates of (x, z), rounded: the centres that can
-      // reach the point (a < sqrt(3) p) lie within two steps of it.
+      // reach the point (a < sqrt(3) p) lie within two steps of it; the balls
+      // of those farther lie so far above the plane that they do not change the
+      // smoothed minimum either.
       const double det = e1[0] * e2[1] - e1[1] * e2[0];
       const int    i0 =
         static_cast<int>(std::round((x * e2[1] - z * e2[0]) / det));
       const int j0 =
         static_cast<int>(std::round((e1[0] * z - e1[1] * x) / det));
-      double height = 0.0;
+      // The balls' surfaces over the plane, continued above it outside
+      // their rims (where they only matter to the smoothed minimum).
+      const double w = parameters.edge_blend_height();
+      // One slot more than the 25 centres holds the plane's 0, so that the
+      // minimum is defined where no ball reaches.
+      std::array<double, 26> balls{};
+      unsigned int           n_balls = 0;
       for (int i = i0 - 2; i <= i0 + 2; ++i)
         for (int j = j0 - 2; j <= j0 + 2; ++j)
           {
             const double dx = x - (i * e1[0] + j * e2[0]);
             const double dz = z - (i * e1[1] + j * e2[1]);
             const double r2 = dx * dx + dz * dz;
-            if (r2 < a * a)
-              height = std::min(height, (R - t) - std::sqrt(R * R - r2));
+            if (r2 < (w > 0.0 ? R * R : a * a))
+              balls[n_balls++] = (R - t) - std::sqrt(R * R - r2);
           }
-      return height;
+      balls[n_balls] = 0.0;
+      const double sharp =
+        *std::min_element(balls.begin(), balls.begin() + n_balls + 1);
+      if (w == 0.0)
+        return sharp;
+      // -w ln(exp(0) + sum exp(-h_c / w)), shifted by the minimum so that
+      // no term overflows.
+      double sum = std::exp(sharp / w);
+      for (unsigned int c = 0; c < n_balls; ++c)
+        sum += std::exp(-(balls[c] - sharp) / w);
+      return sharp - w * std::log(sum);
     }
 
 
@@ -246,12 +264,25 @@ namespace surfin
                         "experiment used a 20 um deep variant; the simulated "
                         "depth is not in its text.");
       prm.declare_entry(
+        "edge radius",
+        "0",
+        dealii::Patterns::Double(0.0),
+        "Radius of curvature rho (mm) of the rounded crest where two "
+        "neighbouring dimples meet; 0: the sharp edges of the construction. "
+        "The minimum over the dimples is smoothed, h = -w ln(1 + sum "
+        "exp(-h_c / w)) with w = rho s^2 (s the caps' slope at a ridge's "
+        "midpoint): a ridge lies w ln 2 lower, a rim where a dimple meets "
+        "the unmilled plane lies w ln 2 below it. Milled edges carry burrs "
+        "and are slightly rounded after the thesis' wear test (3.4.2); a "
+        "radius makes the surface independent of the sheet's mesh.");
+      prm.declare_entry(
         "sampling spacing",
         "0",
         dealii::Patterns::Double(0.0),
         "Largest spacing of the samples of h_0 over one period (mm), which "
-        "are interpolated C1 and so round the ridges over one spacing; 0: "
-        "half the sheet's element size. At l_e = 25 um the first 0 deg "
+        "are interpolated C1; sharp edges are rounded over one spacing. 0: a "
+        "quarter of the edge radius where that is set, else half the sheet's "
+        "element size. With sharp edges at l_e = 25 um the first 0 deg "
         "scarab passover gave m_bar 2.495 with 12.5 um and 2.181 with 20 um.");
       prm.declare_entry(
         "pitch",
@@ -348,6 +379,7 @@ namespace surfin
         cutter_diameter  = get_positive_double(prm, "cutter diameter");
         dimple_depth     = get_positive_double(prm, "dimple depth");
         pitch            = get_positive_double(prm, "pitch");
+        edge_radius      = prm.get_double("edge radius");
         sampling_spacing = prm.get_double("sampling spacing");
         if (shape == "honeycomb")
           {
@@ -448,6 +480,16 @@ namespace surfin
 
 
     double
+    ToolSurfaceParameters::edge_blend_height() const
+    {
+      const double R     = 0.5 * cutter_diameter;
+      const double r     = std::min(0.5 * pitch, dimple_radius());
+      const double slope = r / std::sqrt(R * R - r * r);
+      return edge_radius * slope * slope;
+    }
+
+
+    double
     ToolSurfaceParameters::period_x() const
     {
       if (shape == "measured")
@@ -506,10 +548,11 @@ namespace surfin
             sampled = *parameters.measured;
           else
             {
-              const double spacing = parameters.sampling_spacing > 0.0
-                                       ? parameters.sampling_spacing
-                                     : sampling_spacing > 0.0 ? sampling_spacing
-                                                              : grid_spacing;
+              const double spacing =
+                parameters.sampling_spacing > 0.0 ? parameters.sampling_spacing
+                : parameters.edge_radius > 0.0 ? 0.25 * parameters.edge_radius
+                : sampling_spacing > 0.0       ? sampling_spacing
+                                               : grid_spacing;
               // Nodes at most sampling spacing apart (a period that is a whole
               // number of spacings up to round-off takes that number).
               sampled.n_x =

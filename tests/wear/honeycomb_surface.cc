@@ -20,7 +20,16 @@
 //    the constructor is given, else at the wear grid's: the three ways to
 //    ask for 20 um samples on a 5 um wear grid give the same surface, and
 //    20 um samples round the ridges more than 5 um ones (the ridge between
-//    two neighbours lies lower).
+//    two neighbours lies lower);
+//  - rounded edges (an edge radius rho, the minimum over the balls smoothed
+//    with w = rho s^2): the crest of a ridge between two neighbours has the
+//    radius rho (within 3 %, at rho = 2 um where the plane is many w above
+//    the ridge; the balls' own curvature 1/R is the rest), the rim of a
+//    separate dimple lies w ln 2 below the plane, the surface away from the
+//    edges is the sharp one; with rho = 10 um, sampled at rho / 4, the
+//    interpolated tool follows the rounded construction everywhere, edges
+//    included, within 1 % of t, and the same surface comes out of wear
+//    grids of 5 and 20 um (it no longer depends on the sheet's mesh).
 #include <surfin/wear/tool_surface.h>
 
 #include <algorithm>
@@ -186,4 +195,62 @@ main()
   std::cout << "ridge at 5 um samples " << with_land.height(ridge_point)
             << " mm, at 20 um " << by_grid.height(ridge_point) << " mm"
             << std::endl;
+
+  {
+    ToolSurfaceParameters rounded = honeycomb(p, 0.0);
+    rounded.edge_radius           = 0.002;
+    const double w                = rounded.edge_blend_height();
+    const double slope            = 0.5 * p / std::sqrt(R * R - 0.25 * p * p);
+    // Across the ridge at its midpoint (x = p / 2 on the row z = 0).
+    const double dx        = 1e-5;
+    const double curvature = (honeycomb_height(rounded, 0.5 * p + dx, 0.0) -
+                              2.0 * honeycomb_height(rounded, 0.5 * p, 0.0) +
+                              honeycomb_height(rounded, 0.5 * p - dx, 0.0)) /
+                             (dx * dx);
+    // The rim of a separate dimple (p > 2 a), on the row z = 0.
+    ToolSurfaceParameters separate = honeycomb(0.16, 0.0);
+    separate.edge_radius           = 0.002;
+    const double w_rim             = separate.edge_blend_height();
+    const double rim =
+      honeycomb_height(separate, a, 0.0) + w_rim * std::log(2.0);
+    // Away from the edges: half way from a centre to the ridge.
+    const double away = honeycomb_height(rounded, 0.25 * p, 0.0) -
+                        honeycomb_height(h0, 0.25 * p, 0.0);
+    out << "rho = 2 um: w = rho s^2: "
+        << yes(std::abs(w - 0.002 * slope * slope) < 1e-15)
+        << ", crest radius of a ridge rho within 3 %: "
+        << yes(std::abs(-1.0 / curvature - 0.002) < 0.03 * 0.002)
+        << ", rim of a separate dimple w ln 2 below the plane: "
+        << yes(std::abs(rim) < 1e-3 * w_rim)
+        << ", away from the edges the sharp surface: "
+        << yes(std::abs(away) < 1e-6 * t) << '\n';
+    std::cout << "crest radius " << -1.0 / curvature << " mm, rim "
+              << honeycomb_height(separate, a, 0.0) << " mm, away " << away
+              << " mm" << std::endl;
+  }
+  {
+    ToolSurfaceParameters rounded = honeycomb(p, 0.0);
+    rounded.edge_radius           = 0.01;
+    const ToolSurface<3> fine_grid(rounded, 0.005), coarse_grid(rounded, 0.02);
+    std::mt19937         edge_random(13);
+    double               follows = 0.0, same = 0.0;
+    for (unsigned int i = 0; i < 2000; ++i)
+      {
+        const dealii::Point<2> xi(0.42 * unit(edge_random),
+                                  0.2425 * unit(edge_random));
+        const double           h = fine_grid.height(xi);
+        follows =
+          std::max(follows,
+                   std::abs(h - honeycomb_height(rounded, xi[0], xi[1])));
+        same = std::max(same, std::abs(h - coarse_grid.height(xi)));
+      }
+    out << "rho = 10 um sampled at rho / 4: the tool follows the rounded "
+           "construction within 1 % of t: "
+        << yes(follows < 0.01 * t)
+        << ", the same surface on wear grids of 5 and 20 um: "
+        << yes(same <= 1e-15) << '\n';
+    std::cout << "rounded tool against construction " << follows
+              << " mm; ridge " << fine_grid.height(ridge_point)
+              << " mm; between wear grids " << same << " mm" << std::endl;
+  }
 }

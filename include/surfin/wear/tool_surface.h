@@ -41,7 +41,11 @@ namespace surfin
       double cutter_diameter = 0.3;
       double dimple_depth    = 0.02;
       double pitch           = 0.14;
-      /// Spacing of the samples of h_0 (mm); 0: half the sheet's element
+      /// Radius of curvature (mm) of the rounded crest where two
+      /// neighbouring dimples meet; 0: sharp ridges and rims.
+      double edge_radius = 0.0;
+      /// Spacing of the samples of h_0 (mm); 0: a quarter of the edge
+      /// radius where the edges are rounded, else half the sheet's element
       /// size (the value the ToolSurface constructor is given).
       double sampling_spacing = 0.0;
       /// The measured surface (subsection "measured surface"), read and
@@ -65,16 +69,30 @@ namespace surfin
       /// (R the cutter radius, t the depth).
       double
       dimple_radius() const;
+      /// Height w of the smooth minimum that rounds the edges, w = rho s^2
+      /// with rho the edge radius and s the caps' slope at the midpoint of
+      /// a ridge (at the rim where the dimples do not meet).
+      double
+      edge_blend_height() const;
     };
 
     /**
      * The honeycomb's height at (x, z): the union of the cutter's balls cut
      * into the plane y = 0, h = min(0, min_c [(R - t) - sqrt(R^2 - r_c^2)])
-     * over the dimple centres c at distance r_c < a. The lattice has a row
-     * of neighbouring centres along x at 0 deg (sliding across the hexagons'
-     * edges: lambda = p, lambda_lat = sqrt(3) p) and along z at 30 deg
-     * (sliding along them: lambda = sqrt(3) p, lambda_lat = p); a centre
-     * lies at the origin.
+     * over the dimple centres c at distance r_c < a. With an edge radius
+     * rho > 0 the minimum is smoothed, h = -w ln(1 + sum_c exp(-h_c / w))
+     * over the balls' surfaces h_c (continued above the plane outside
+     * r_c = a), w = ToolSurfaceParameters::edge_blend_height(): a ridge
+     * between two dimples then has the crest radius rho and lies w ln 2
+     * lower, a rim where a dimple meets the unmilled plane is rounded to a
+     * radius of 4 w / s_rim^2 and lies w ln 2 below the plane, and h stays
+     * within w exp(-d s / w) of the sharp surface at a distance d from the
+     * edges (s the slope there). Where a ridge rises to within a few w of
+     * the plane, the plane joins the blend and the ridge lies lower still. The
+     * lattice has a row of neighbouring centres along x at 0 deg (sliding
+     * across the hexagons' edges: lambda = p, lambda_lat = sqrt(3) p) and along
+     * z at 30 deg (sliding along them: lambda = sqrt(3) p, lambda_lat = p); a
+     * centre lies at the origin.
      */
     double
     honeycomb_height(const ToolSurfaceParameters &parameters,
@@ -101,8 +119,11 @@ namespace surfin
      * h_0 has ridges (kinks) where neighbouring dimples meet, which the
      * contact's closest-point projection cannot take: it is sampled on a
      * grid over one period (the sampling spacing, periodic in x and z)
-     * and interpolated C1 like the wear, which rounds the ridges over one
-     * grid spacing. A measured surface is such a grid from its file.
+     * and interpolated C1 like the wear. Sharp edges are rounded over one
+     * sampling spacing, so that the surface changes with the spacing;
+     * rounded ones (an edge radius) are sampled finely enough that the
+     * interpolation follows the construction. A measured surface is such a
+     * grid from its file.
      */
     template <int dim>
     class ToolSurface
@@ -114,7 +135,8 @@ namespace surfin
       /// cells along x are a multiple of 3, so that nodes lie at lambda and
       /// 2 lambda (needed by repeat_middle_period()). The honeycomb's h_0 is
       /// sampled at most parameters.sampling_spacing apart; where that is 0,
-      /// @p sampling_spacing; where both are 0, the grid spacing.
+      /// a quarter of the edge radius if the edges are rounded, else
+      /// @p sampling_spacing; where all are 0, the grid spacing.
       ToolSurface(const ToolSurfaceParameters &parameters,
                   const double                 grid_spacing,
                   const bool                   whole_periods    = false,
