@@ -397,6 +397,14 @@ namespace surfin
                 std::to_string(dimple_radius()) +
                 " mm of this cutter and depth (is " + prm.get("pitch") +
                 " mm)");
+            require_parameter(
+              edge_blend_height() < 0.5 * dimple_depth,
+              "edge radius",
+              "rounds the dimples away: the blend height w = rho s^2 = " +
+                std::to_string(edge_blend_height()) +
+                " mm (s the caps' slope at a ridge) must stay below half "
+                "the dimple depth (is " +
+                prm.get("edge radius") + " mm)");
           }
       });
       if (shape == "measured")

@@ -4,7 +4,8 @@
 // contact, fewer than 4 elements per wavelength, a negative wear
 // coefficient, a friction factor outside [0, 1]; for the honeycomb (issue
 // 15) a pitch smaller than the dimples allow, a dimple deeper than the
-// cutter's radius, a sliding angle other than 0 and 30 and a 2d run.
+// cutter's radius, edges rounded so far that the dimples flatten, a sliding
+// angle other than 0 and 30 and a 2d run.
 #include <surfin/base/application.h>
 #include <surfin/wear/wear_runover.h>
 
@@ -86,6 +87,11 @@ main()
     "depth.prm",
     honeycomb +
       "  subsection honeycomb\n    set dimple depth = 0.2\n  end\nend\n");
+  case_with(
+    "honeycomb edges rounded so far that the dimples flatten",
+    "edge_radius.prm",
+    honeycomb +
+      "  subsection honeycomb\n    set edge radius = 0.05\n  end\nend\n");
   case_with("a honeycomb at a sliding angle other than 0 and 30",
             "honeycomb_angle.prm",
             honeycomb + "  set sliding angle = 45\nend\n");
