@@ -8,10 +8,13 @@ at l_e = 10 um as well). Reports the wall time, the assembly and
 linear-solve shares, the Newton iterations, mu_x, the peak memory of all
 processes per unknown, and the projected cost of 10k cycles (passovers from
 the first passover's upscaling M times its wall time), and writes
-doc/benchmarks/wear_runover_mpi.md.
+doc/benchmarks/wear_runover_mpi.md (or the --report file). The scarab
+passover of issue 15:
+  wear_runover_mpi.py --scene parameter_files/wear_runover/scarab_honeycomb_3d.prm \
+    --report doc/benchmarks/wear_runover_mpi_scarab.md
 
 Usage: wear_runover_mpi.py [--binary build/bin/wear_runover] [--scene FILE]
-       [--processes 2] [--set "subsection/name=value" ...]"""
+       [--processes 2] [--set "subsection/name=value" ...] [--report FILE]"""
 import argparse
 import math
 import os
@@ -29,6 +32,7 @@ def main():
     parser.add_argument("--scene", default=SCENE)
     parser.add_argument("--processes", type=int, default=2)
     parser.add_argument("--set", action="append", default=[], dest="settings")
+    parser.add_argument("--report", default=os.path.join(ROOT, "doc", "benchmarks", "wear_runover_mpi.md"))
     args = parser.parse_args()
 
     cores = os.cpu_count()
@@ -50,7 +54,7 @@ def main():
 
     base_single, base_threaded = rows[0][1]["wall_time"], rows[1][1]["wall_time"]
     scene = os.path.relpath(os.path.abspath(args.scene), ROOT)
-    out = os.path.join(ROOT, "doc", "benchmarks", "wear_runover_mpi.md")
+    out = os.path.abspath(args.report)
     with open(out, "w") as f:
         f.write("# wear_runover: one 3d passover on one and on several MPI processes\n\n"
                 "Written by `contrib/benchmarks/wear_runover_mpi.py`: the first passover of "
