@@ -184,12 +184,12 @@ namespace surfin
       const int j0 =
         static_cast<int>(std::round((e1[0] * z - e1[1] * x) / det));
       // The balls' surfaces over the plane, continued above it outside
-      // their rims (where they only matter to the smoothed minimum).
-      const double w = parameters.edge_blend_height();
-      // One slot more than the 25 centres holds the plane's 0, so that the
-      // minimum is defined where no ball reaches.
-      std::array<double, 26> balls{};
+      // their rims (where they only matter to the smoothed minimum), and
+      // the sharp minimum with the plane's 0.
+      const double           w = parameters.edge_blend_height();
+      std::array<double, 25> balls;
       unsigned int           n_balls = 0;
+      double                 sharp   = 0.0;
       for (int i = i0 - 2; i <= i0 + 2; ++i)
         for (int j = j0 - 2; j <= j0 + 2; ++j)
           {
@@ -197,11 +197,12 @@ namespace surfin
             const double dz = z - (i * e1[1] + j * e2[1]);
             const double r2 = dx * dx + dz * dz;
             if (r2 < (w > 0.0 ? R * R : a * a))
-              balls[n_balls++] = (R - t) - std::sqrt(R * R - r2);
+              {
+                balls[n_balls] = (R - t) - std::sqrt(R * R - r2);
+                sharp          = std::min(sharp, balls[n_balls]);
+                ++n_balls;
+              }
           }
-      balls[n_balls] = 0.0;
-      const double sharp =
-        *std::min_element(balls.begin(), balls.begin() + n_balls + 1);
       if (w == 0.0)
         return sharp;
       // -w ln(exp(0) + sum exp(-h_c / w)), shifted by the minimum so that

@@ -200,7 +200,8 @@ namespace surfin
                         "grid finer than the sheet's contact faces (contact "
                         "element factor) deposits even a uniform wear in "
                         "stripes along the sliding. The honeycomb's h_0 is "
-                        "sampled at l_e / 2 whatever this is.");
+                        "sampled apart from this grid (tool/honeycomb/"
+                        "sampling spacing).");
       prm.leave_subsection();
 
       prm.enter_subsection("solver");
