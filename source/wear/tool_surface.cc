@@ -499,6 +499,16 @@ namespace surfin
 
 
     double
+    ToolSurfaceParameters::honeycomb_sampling_spacing(
+      const double element_size) const
+    {
+      if (sampling_spacing > 0.0)
+        return sampling_spacing;
+      return edge_radius > 0.0 ? 0.25 * edge_radius : 0.5 * element_size;
+    }
+
+
+    double
     ToolSurfaceParameters::period_x() const
     {
       if (shape == "measured")
@@ -526,9 +536,9 @@ namespace surfin
 
     template <int dim>
     ToolSurface<dim>::ToolSurface(const ToolSurfaceParameters &parameters,
+                                  const double                 element_size,
                                   const double                 grid_spacing,
-                                  const bool                   whole_periods,
-                                  const double                 sampling_spacing)
+                                  const bool                   whole_periods)
         : prm(parameters)
         , length(3.0 * parameters.period_x())
     {
@@ -558,10 +568,7 @@ namespace surfin
           else
             {
               const double spacing =
-                parameters.sampling_spacing > 0.0 ? parameters.sampling_spacing
-                : parameters.edge_radius > 0.0 ? 0.25 * parameters.edge_radius
-                : sampling_spacing > 0.0       ? sampling_spacing
-                                               : grid_spacing;
+                parameters.honeycomb_sampling_spacing(element_size);
               // Nodes at most sampling spacing apart (a period that is a whole
               // number of spacings up to round-off takes that number).
               sampled.n_x =

@@ -97,10 +97,10 @@ namespace surfin
 
       tool_surface =
         std::make_unique<ToolSurface<dim>>(parameters.tool,
+                                           parameters.element_size,
                                            parameters.grid_spacing_factor *
                                              parameters.element_size,
-                                           parameters.periodic_tool_wear,
-                                           0.5 * parameters.element_size);
+                                           parameters.periodic_tool_wear);
       material =
         std::make_unique<materials::SolidMaterial>(parameters.material);
       element = std::make_unique<solid::FBarElement<dim>>(*material);

@@ -26,8 +26,8 @@ largest_error(const double p)
   surface_parameters.shape           = "flat";
   surface_parameters.wavelength      = 0.2;
   surface_parameters.invariant_width = 0.04;
-  const double        grid_spacing   = 0.01;
-  ToolSurface<dim>    surface(surface_parameters, grid_spacing);
+  const double     grid_spacing      = 0.01;
+  ToolSurface<dim> surface(surface_parameters, 2 * grid_spacing, grid_spacing);
   ToolModelParameters model;
   model.model = "elastic";
   const ElasticTool<dim> tool(surface, model, 2 * grid_spacing);

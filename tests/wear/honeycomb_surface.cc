@@ -106,7 +106,7 @@ main()
   for (const double angle : {0.0, 30.0})
     {
       const auto           parameters = honeycomb(p, angle);
-      const ToolSurface<3> tool(parameters, 0.005);
+      const ToolSurface<3> tool(parameters, 0.01, 0.005);
       const double lx = parameters.period_x(), lz = parameters.period_z();
       std::uniform_real_distribution<double> in_x(0.0, lx), in_z(0.0, lz);
       double                                 periodic = 0.0, inside = 0.0;
@@ -142,7 +142,7 @@ main()
   // at the cut-out's centre).
   {
     const auto           parameters = honeycomb(0.16, 0.0);
-    const ToolSurface<3> tool(parameters, 0.005);
+    const ToolSurface<3> tool(parameters, 0.01, 0.005);
     const double         lx = parameters.period_x(), lz = parameters.period_z();
     const unsigned int   nx = 400, nz = 700;
     double               sum = 0.0;
@@ -159,8 +159,8 @@ main()
               << std::endl;
   }
 
-  const ToolSurface<3> with_land(honeycomb(0.14, 0.0), 0.005),
-    complete(honeycomb(0.125, 0.0), 0.005);
+  const ToolSurface<3> with_land(honeycomb(0.14, 0.0), 0.01, 0.005),
+    complete(honeycomb(0.125, 0.0), 0.01, 0.005);
   out << "top: the unmilled surface with land left (p = 0.14), below it for "
          "complete hexagons (p = 0.125): "
       << yes(with_land.top() == 0.0 && complete.top() < 0.0) << '\n';
@@ -169,9 +169,9 @@ main()
 
   ToolSurfaceParameters coarse = honeycomb(0.14, 0.0);
   coarse.sampling_spacing      = 0.02;
-  const ToolSurface<3> by_parameter(coarse, 0.005),
-    by_argument(honeycomb(0.14, 0.0), 0.005, false, 0.02),
-    by_grid(honeycomb(0.14, 0.0), 0.02);
+  const ToolSurface<3> by_parameter(coarse, 0.01, 0.005),
+    by_element_size(honeycomb(0.14, 0.0), 0.04, 0.005),
+    on_coarse_grid(honeycomb(0.14, 0.0), 0.04, 0.02);
   std::mt19937                           sampling_random(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   double                                 difference = 0.0;
@@ -179,21 +179,22 @@ main()
     {
       const dealii::Point<2> xi(0.42 * unit(sampling_random),
                                 0.2425 * unit(sampling_random));
-      difference =
-        std::max({difference,
-                  std::abs(by_parameter.height(xi) - by_grid.height(xi)),
-                  std::abs(by_argument.height(xi) - by_grid.height(xi))});
+      difference = std::max(
+        {difference,
+         std::abs(by_parameter.height(xi) - on_coarse_grid.height(xi)),
+         std::abs(by_element_size.height(xi) - on_coarse_grid.height(xi))});
     }
   // The ridge between the dimples at x = 0 and x = p, on the row z = 0.
   const dealii::Point<2> ridge_point(0.5 * p, 0.0);
-  out << "20 um samples asked for by parameter, by argument and by the wear "
-         "grid: the same surface (to 1e-15 mm): "
+  out << "20 um samples asked for by parameter and by half the element "
+         "size, on wear grids of 5 and 20 um: the same surface (to 1e-15 mm): "
       << yes(difference <= 1e-15)
       << "; its ridge lower than with 5 um samples: "
-      << yes(by_grid.height(ridge_point) < with_land.height(ridge_point))
+      << yes(by_element_size.height(ridge_point) <
+             with_land.height(ridge_point))
       << '\n';
   std::cout << "ridge at 5 um samples " << with_land.height(ridge_point)
-            << " mm, at 20 um " << by_grid.height(ridge_point) << " mm"
+            << " mm, at 20 um " << by_element_size.height(ridge_point) << " mm"
             << std::endl;
 
   {
@@ -231,9 +232,11 @@ main()
   {
     ToolSurfaceParameters rounded = honeycomb(p, 0.0);
     rounded.edge_radius           = 0.01;
-    const ToolSurface<3> fine_grid(rounded, 0.005), coarse_grid(rounded, 0.02);
-    std::mt19937         edge_random(13);
-    double               follows = 0.0, same = 0.0;
+    // Rounded edges are sampled at rho / 4 whatever the sheet's mesh.
+    const ToolSurface<3> fine_grid(rounded, 0.01, 0.005),
+      coarse_grid(rounded, 0.04, 0.02);
+    std::mt19937 edge_random(13);
+    double       follows = 0.0, same = 0.0;
     for (unsigned int i = 0; i < 2000; ++i)
       {
         const dealii::Point<2> xi(0.42 * unit(edge_random),

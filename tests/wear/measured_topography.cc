@@ -71,7 +71,7 @@ main()
   ToolSurfaceParameters honeycomb;
   honeycomb.shape         = "honeycomb";
   honeycomb.sliding_angle = 0.0;
-  const ToolSurface<3> reference(honeycomb, 0.005);
+  const ToolSurface<3> reference(honeycomb, 0.01, 0.005);
   // The nodes the tool samples the honeycomb on (in um): 28 x 49 over one
   // period (0.14 / 0.005 and 0.2425 / 0.005, rounded up).
   const unsigned int n_x = 28, n_z = 49;
@@ -113,7 +113,7 @@ main()
                        dx,
                        dz),
               out);
-      const ToolSurface<3> tool(*parameters, 0.005);
+      const ToolSurface<3> tool(*parameters, 0.01, 0.005);
       double               difference = 0.0;
       for (unsigned int k = 0; k < 1000; ++k)
         {

@@ -20,7 +20,7 @@ check(std::ostream                 &out,
 {
   wear::ToolSurfaceParameters parameters;
   parameters.sliding_angle = angle;
-  const wear::ToolSurface<dim>         tool(parameters, 0.005);
+  const wear::ToolSurface<dim>         tool(parameters, 0.01, 0.005);
   const wear::RigidSurfaceContact<dim> contact(tool, friction, 1e7, 1e7);
 
   struct Case

@@ -44,9 +44,8 @@ namespace surfin
       /// Radius of curvature (mm) of the rounded crest where two
       /// neighbouring dimples meet; 0: sharp ridges and rims.
       double edge_radius = 0.0;
-      /// Spacing of the samples of h_0 (mm); 0: a quarter of the edge
-      /// radius where the edges are rounded, else half the sheet's element
-      /// size (the value the ToolSurface constructor is given).
+      /// Spacing of the samples of h_0 (mm); 0: see
+      /// honeycomb_sampling_spacing().
       double sampling_spacing = 0.0;
       /// The measured surface (subsection "measured surface"), read and
       /// cropped to one period when the parameters are parsed.
@@ -74,6 +73,13 @@ namespace surfin
       /// a ridge (at the rim where the dimples do not meet).
       double
       edge_blend_height() const;
+      /// The spacing the honeycomb's h_0 is sampled at, on a sheet of
+      /// @p element_size: the sampling spacing where it is set, else a
+      /// quarter of the edge radius where the edges are rounded (so that
+      /// the interpolation follows the construction, whatever the mesh),
+      /// else half the element size.
+      double
+      honeycomb_sampling_spacing(const double element_size) const;
     };
 
     /**
@@ -134,13 +140,12 @@ namespace surfin
       /// A wear grid of at most @p grid_spacing; with @p whole_periods its
       /// cells along x are a multiple of 3, so that nodes lie at lambda and
       /// 2 lambda (needed by repeat_middle_period()). The honeycomb's h_0 is
-      /// sampled at most parameters.sampling_spacing apart; where that is 0,
-      /// a quarter of the edge radius if the edges are rounded, else
-      /// @p sampling_spacing; where all are 0, the grid spacing.
+      /// sampled at most parameters.honeycomb_sampling_spacing(@p
+      /// element_size) apart (@p element_size: the sheet's l_e).
       ToolSurface(const ToolSurfaceParameters &parameters,
+                  const double                 element_size,
                   const double                 grid_spacing,
-                  const bool                   whole_periods    = false,
-                  const double                 sampling_spacing = 0.0);
+                  const bool                   whole_periods = false);
 
       double
       height(const SurfacePoint &xi) const;
