@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace surfin
@@ -201,6 +202,31 @@ namespace surfin
             response.traction_derivative[i][j] = t_i.dx(j);
         }
       return response;
+    }
+
+
+    template <int dim>
+    double
+    RigidSurfaceContact<dim>::stick_step(
+      const ContactPointResponse<dim> &response,
+      const ContactPointHistory<dim>  &old,
+      const dealii::Point<dim>        &x,
+      const dealii::Tensor<1, dim>    &dx) const
+    {
+      const dealii::Tensor<1, dim> &n = response.normal;
+      dealii::Tensor<1, dim>        trial =
+        old.tangential_traction - eps_T * (x - old.position);
+      trial -= (trial * n) * n;
+      dealii::Tensor<1, dim> rate = -eps_T * dx;
+      rate -= (rate * n) * n;
+      const double rate_sq = rate * rate;
+      if (rate_sq == 0.0)
+        return std::numeric_limits<double>::infinity();
+      const double s = -(trial * rate) / rate_sq;
+      if (s > 0.0 &&
+          (trial + s * rate).norm() < friction.slip_limit(response.pressure))
+        return s;
+      return std::numeric_limits<double>::infinity();
     }
 
 

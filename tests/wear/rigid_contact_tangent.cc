@@ -1,7 +1,10 @@
 // The contact traction's derivative d t / d x of RigidSurfaceContact against
 // central finite differences, on a sinusoidal tool (curved: the closest point
 // and the normal move with x) in 2d and 3d, for a sticking, a slipping and an
-// open point, and for the Coulomb and combined friction laws.
+// open point, and for the Coulomb and combined friction laws. For the slipping
+// point also stick_step(): along an update that reverses the slip, the step
+// it returns lands the point inside the stick cone; along one that continues
+// the slip there is none.
 #include <deal.II/base/parameter_handler.h>
 
 #include <surfin/wear/rigid_surface_contact.h>
@@ -73,6 +76,23 @@ check(std::ostream                 &out,
           << ", slipping = " << response.slipping
           << ", tangent matches finite differences (rel. 1e-5): "
           << (error <= 1e-5 * scale + 1e-12 ? "yes" : "no") << '\n';
+      if (response.slipping)
+        {
+          dealii::Tensor<1, dim> back;
+          back[0]        = -2.0 * c.slip;
+          const double s = contact.stick_step(response, old, x, back);
+          const dealii::Point<dim> landed = x + s * back;
+          dealii::Tensor<1, dim>   onward;
+          onward[0] = c.slip;
+          out << "  stick step along a reversing update: "
+              << std::setprecision(4) << s << ", there sticking: "
+              << (contact.evaluate(landed, old).slipping ? "no" : "yes")
+              << "; along a continuing update: "
+              << (std::isinf(contact.stick_step(response, old, x, onward))
+                    ? "none"
+                    : "found")
+              << '\n';
+        }
     }
 }
 

@@ -73,6 +73,21 @@ namespace surfin
       evaluate(const dealii::Point<dim>       &x,
                const ContactPointHistory<dim> &old) const;
 
+      /**
+       * Where a slipping point would stick along a Newton update: its trial
+       * traction moves linearly with the update @p dx of the point at @p x,
+       * t^trial(s) = P (t_T,n - eps_T (x + s dx - x_n)) for the step s. If
+       * that line passes through the stick cone |t^trial| <= limit(p),
+       * returns the step s > 0 at which it comes closest to the cone's axis;
+       * else infinity. A full step would cross the cone, which is only
+       * limit / eps_T wide (nanometres), and reverse the point's slip.
+       */
+      double
+      stick_step(const ContactPointResponse<dim> &response,
+                 const ContactPointHistory<dim>  &old,
+                 const dealii::Point<dim>        &x,
+                 const dealii::Tensor<1, dim>    &dx) const;
+
       /// The closest point of the surface to @p x (Newton from the
       /// vertical projection). Throws std::runtime_error if it does not
       /// converge.

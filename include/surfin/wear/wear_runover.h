@@ -410,7 +410,8 @@ namespace surfin
       /// The longest step s <= 1 along the Newton update @p update at which
       /// no open contact point of the last assembly is predicted (to first
       /// order in its normal) to penetrate the tool deeper than @p
-      /// penetration.
+      /// penetration, and no slipping point's trial traction has passed
+      /// through its stick cone (RigidSurfaceContact::stick_step()).
       double
       contact_step_limit(const dealii::Vector<double> &update,
                          const double                  penetration) const;
