@@ -12,7 +12,11 @@ takes 9 minutes, the 22.5 and 67.5 deg cut-outs are larger, so the default is
 a coarser 20 um.
 
 Usage: wear_runover_angle_study.py [--binary build/bin/wear_runover]
-                                   [--element-size 0.02] [--top free|fixed|both]"""
+                                   [--element-size 0.02] [--top free|fixed|both]
+                                   [--angles 0 22.5 45 67.5 90] [--report NAME]
+
+--angles runs a subset (the fine cut-outs take an hour each); --report names
+the files written in doc/benchmarks (default wear_runover_angle_study_<l_e>um)."""
 import argparse
 import os
 import tempfile
@@ -44,15 +48,18 @@ def main():
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/wear_runover"))
     parser.add_argument("--element-size", type=float, default=0.02)
     parser.add_argument("--top", choices=("free", "fixed", "both"), default="both")
+    parser.add_argument("--angles", type=float, nargs="+", default=list(ANGLES))
+    parser.add_argument("--report", default=None)
     options = parser.parse_args()
     h = options.element_size
     top_conditions = TOP_CONDITIONS if options.top == "both" else (options.top,)
-    name = f"wear_runover_angle_study_{1000 * h:.0f}um"
+    angles_run = tuple(options.angles)
+    name = options.report or f"wear_runover_angle_study_{1000 * h:.0f}um"
 
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
         for top in top_conditions:
-            for angle in ANGLES:
+            for angle in angles_run:
                 result = run(options.binary, os.path.join(tmp, f"{angle}-{top}"), angle, top, h)
                 results[(angle, top)] = result
                 p = result["passover"]
@@ -65,7 +72,7 @@ def main():
     os.makedirs(out, exist_ok=True)
     fig, (ax, ax_cost) = plt.subplots(1, 2, figsize=(11, 4.5))
     for top, marker in zip(top_conditions, ("o", "s")):
-        done = [(a, results[(a, top)]) for a in ANGLES if results[(a, top)]["passover"]]
+        done = [(a, results[(a, top)]) for a in angles_run if results[(a, top)]["passover"]]
         angles = [a for a, _ in done]
         ax.plot(angles, [float(r["passover"]["mu_x"]) for _, r in done], marker=marker,
                 label=f"mu_x, top {top} in z")
@@ -93,7 +100,7 @@ def main():
         f.write("| angle [deg] | top in z | cells | mu_x | mu_z | alpha_res [deg] | increments | Newton | "
                 "cut-backs | wall time [s] |\n|---|---|---|---|---|---|---|---|---|---|\n")
         for top in top_conditions:
-            for angle in ANGLES:
+            for angle in angles_run:
                 r = results[(angle, top)]
                 p = r["passover"]
                 if p:

@@ -11,8 +11,11 @@ doc/benchmarks/wear_runover_scarab_mesh_study.{md,png}. The thesis' values are
 withheld, so the chart shows how m_bar moves with l_e, not an error against a
 reference.
 
-Usage: wear_runover_scarab_mesh_study.py [--binary build/bin/wear_runover]
-       [--element-sizes 0.025 0.02 0.015] [--edge-radii 0.01]"""
+On a single element size with several radii the chart draws m_bar against the
+radius. Usage: wear_runover_scarab_mesh_study.py [--binary build/bin/wear_runover]
+       [--element-sizes 0.025 0.02 0.015] [--edge-radii 0.01] [--report NAME]
+--report names the files in doc/benchmarks (default wear_runover_scarab_mesh_study),
+so that a study over the edge radius keeps the mesh study."""
 import argparse
 import os
 import tempfile
@@ -41,6 +44,7 @@ def main():
     parser.add_argument("--binary", default=os.path.join(ROOT, "build/bin/wear_runover"))
     parser.add_argument("--element-sizes", type=float, nargs="+", default=[0.025, 0.02, 0.015])
     parser.add_argument("--edge-radii", type=float, nargs="+", default=[0.01])
+    parser.add_argument("--report", default="wear_runover_scarab_mesh_study")
     options = parser.parse_args()
 
     cases = [(angle, radius, h) for angle in ANGLES for radius in options.edge_radii for h in options.element_sizes]
@@ -60,25 +64,37 @@ def main():
     out = os.path.join(ROOT, "doc", "benchmarks")
     os.makedirs(out, exist_ok=True)
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    # On one mesh the left panel draws m_bar against the edge radius instead.
+    against_radius = len(options.element_sizes) == 1 and len(options.edge_radii) > 1
     for angle, marker in zip(ANGLES, ("o", "s")):
+        if against_radius:
+            h = options.element_sizes[0]
+            done = [(radius, results[(angle, radius, h)]) for radius in options.edge_radii
+                    if results[(angle, radius, h)]["passover"]]
+            axes[0].plot([1000 * radius for radius, _ in done], [float(r["passover"]["m"]) for _, r in done],
+                         marker=marker, label=f"{angle} deg, l_e = {1000 * h:g} um")
         for radius, line in zip(options.edge_radii, ("-", "--", ":", "-.")):
             done = [(h, results[(angle, radius, h)]) for h in options.element_sizes
                     if results[(angle, radius, h)]["passover"]]
             label = f"{angle} deg, {edges(radius)}"
-            axes[0].plot([1000 * h for h, _ in done], [float(r["passover"]["m"]) for _, r in done],
-                         marker=marker, linestyle=line, label=label)
+            if not against_radius:
+                axes[0].plot([1000 * h for h, _ in done], [float(r["passover"]["m"]) for _, r in done],
+                             marker=marker, linestyle=line, label=label)
             axes[1].plot([r["summary"]["wall_time"] for _, r in done], [float(r["passover"]["m"]) for _, r in done],
                          marker=marker, linestyle=line, label=label)
             for h, r in done:
                 axes[1].annotate(f"{1000 * h:g} um", (r["summary"]["wall_time"], float(r["passover"]["m"])),
                                  textcoords="offset points", xytext=(4, 4), fontsize=8)
             failed = [h for h in options.element_sizes if not results[(angle, radius, h)]["passover"]]
-            for h in failed:
+            for h in failed if not against_radius else ():
                 axes[0].axvline(1000 * h, color="grey", alpha=0.3)
                 axes[0].annotate(f"{angle} deg fails", (1000 * h, 0.02), xycoords=("data", "axes fraction"),
                                  rotation=90, fontsize=8)
-    axes[0].set_xlabel("element size l_e at the contact [um]")
-    axes[0].invert_xaxis()
+    if against_radius:
+        axes[0].set_xlabel("edge radius rho of the honeycomb [um]")
+    else:
+        axes[0].set_xlabel("element size l_e at the contact [um]")
+        axes[0].invert_xaxis()
     axes[1].set_xscale("log")
     axes[1].set_xlabel("wall time of the passover [s] (Release, threaded assembly on 2 cores)")
     for ax in axes:
@@ -87,9 +103,9 @@ def main():
         ax.legend(fontsize=8)
     fig.suptitle("scarab honeycomb, t_ext = 1250 MPa, DP600, combined friction")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "wear_runover_scarab_mesh_study.png"), dpi=120)
+    fig.savefig(os.path.join(out, options.report + ".png"), dpi=120)
 
-    with open(os.path.join(out, "wear_runover_scarab_mesh_study.md"), "w") as f:
+    with open(os.path.join(out, options.report + ".md"), "w") as f:
         f.write("# Scarab drag: m_bar against the element size and the cost\n\n")
         f.write("Written by `contrib/benchmarks/wear_runover_scarab_mesh_study.py`: the first passover of "
                 "`parameter_files/wear_runover/scarab_honeycomb_3d.prm` (Release, the assembly threaded on the 2 "
@@ -106,7 +122,7 @@ def main():
                         f"{p['cutbacks']} | {r['summary']['wall_time']:.1f} |\n")
             else:
                 f.write(f"{head} failed: {r['error']} | | | | | |\n")
-        f.write("\n![m_bar against l_e and cost](wear_runover_scarab_mesh_study.png)\n")
+        f.write(f"\n![m_bar against l_e and cost]({options.report}.png)\n")
 
 
 if __name__ == "__main__":
