@@ -1072,18 +1072,18 @@ namespace surfin
         for (unsigned int q = 0; q < face.JxW.size(); ++q, ++point)
           {
             const ContactPointResponse<dim> &response = responses[point];
-            dealii::Tensor<1, dim>           displacement;
+            if (response.active && !response.slipping)
+              continue;
+            dealii::Tensor<1, dim> displacement;
             add_value_at_contact_point(face, q, update, displacement);
             if (response.active)
               {
-                if (response.slipping)
-                  limit =
-                    std::min(limit,
-                             contact->stick_step(response,
-                                                 accepted.contact[point],
-                                                 contact_point_position(face,
-                                                                        q),
-                                                 displacement));
+                limit =
+                  std::min(limit,
+                           contact->stick_step(response,
+                                               accepted.contact[point],
+                                               contact_point_position(face, q),
+                                               displacement));
                 continue;
               }
             const double gap_change = response.normal * displacement;
