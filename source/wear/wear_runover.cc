@@ -1194,8 +1194,9 @@ namespace surfin
                   // deep into the tool. Likewise it ends where a slipping
                   // point would stick: the slip tangent has no stiffness
                   // along the slip, and a longer step jumps over the stick
-                  // cone (nanometres wide) into the reverse slip (in 2d 16 %
-                  // fewer Newton iterations). The first trial assembles the
+                  // cone (nanometres wide) into the reverse slip (16 % fewer
+                  // Newton iterations in the first 2d passovers, 4 % over
+                  // the whole 2d study). The first trial assembles the
                   // tangent as well (it is usually taken); shorter ones
                   // assemble the residual only.
                   const dealii::Vector<double> start = trial.solution;
