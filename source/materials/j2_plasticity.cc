@@ -474,21 +474,26 @@ namespace surfin
             correction[i][0] = -R[i];
           Jacobian factorised = jacobian;
           solve_in_place(factorised, correction);
-          double step = 1.0;
+          // Each trial is evaluated with its Jacobian: the exponentials of
+          // the stress cost far more than the Jacobian, and the trial is
+          // nearly always taken.
+          const double previous_norm = norm;
+          double       step          = 1.0;
           for (unsigned int halving = 0; halving < 20; ++halving, step *= 0.5)
             {
               std::array<double, 4> y = x;
               for (unsigned int i = 0; i < 4; ++i)
                 y[i] += step * correction[i][0];
-              const auto trial_evaluation = evaluate(y, nullptr);
-              if (trial_evaluation.second < norm || halving == 19)
+              Jacobian   trial_jacobian;
+              const auto trial_evaluation = evaluate(y, &trial_jacobian);
+              if (trial_evaluation.second < previous_norm || halving == 19)
                 {
-                  x = y;
+                  x                 = y;
+                  std::tie(R, norm) = trial_evaluation;
+                  jacobian          = trial_jacobian;
                   break;
                 }
             }
-          const double previous_norm = norm;
-          std::tie(R, norm)          = evaluate(x, &jacobian);
           // The residual stagnates at its round-off floor.
           if (iteration > 2 && norm < 1e4 * tolerance &&
               norm > 0.5 * previous_norm)

@@ -1,10 +1,8 @@
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/base/work_stream.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
-#include <deal.II/grid/filtered_iterator.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
@@ -351,8 +349,11 @@ namespace surfin
                                           dealii::QGauss<dim>(1),
                                           dealii::update_gradients);
       cell_gradients.resize(triangulation.n_active_cells());
+      own_cells.clear();
       for (const auto &cell : dof_handler.active_cell_iterators())
         {
+          if (cell->subdomain_id() == this_process)
+            own_cells.push_back(cell);
           fe_values.reinit(cell);
           center_values.reinit(cell);
           cell_gradients[cell->active_cell_index()].fill(fe_values,
@@ -683,29 +684,6 @@ namespace surfin
       rhs.reinit(dof_handler.n_dofs());
       dealii::Vector<double> full_residual(dof_handler.n_dofs());
 
-      // The cells in parallel (the element and the material are const and
-      // keep no state); their contributions are added one cell after the
-      // other in the order of the cells, so the sums are those of a serial
-      // loop, bit for bit. A failure in a cell (return map, det F <= 0) is
-      // rethrown after the loop.
-      struct Scratch
-      {
-        dealii::Vector<double>               u_cell;
-        std::vector<materials::PlasticState> old, updated;
-      };
-      struct Copy
-      {
-        std::vector<dealii::types::global_dof_index> dofs;
-        dealii::Vector<double>                       r_cell;
-        dealii::FullMatrix<double>                   K_cell;
-        std::exception_ptr                           failure;
-      };
-      std::exception_ptr failure;
-      // Each process its own cells (on one process, all of them).
-      const auto own_cells =
-        dealii::filter_iterators(dof_handler.active_cell_iterators(),
-                                 dealii::IteratorFilters::SubdomainEqualTo(
-                                   this_process));
       // A matrix contribution: condensed into the process' tangent (on
       // several processes the rows of other processes' unknowns are sent to
       // them by compress()).
@@ -723,61 +701,71 @@ namespace surfin
             newton_constraints->distribute_local_to_global(
               K_cell, r_cell, dofs, system_matrix, rhs);
         };
-      dealii::WorkStream::run(
-        own_cells.begin(),
-        own_cells.end(),
-        [&](const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
-            Scratch &scratch,
-            Copy    &copy) {
-          copy.failure = nullptr;
-          copy.dofs.resize(n_dofs);
-          copy.r_cell.reinit(n_dofs);
-          if (with_matrix)
-            copy.K_cell.reinit(n_dofs, n_dofs);
-          try
+      // The cells in parallel (the element and the material are const and
+      // keep no state), each into its own slot; their contributions are
+      // then added one cell after the other in the order of the cells, so
+      // the sums are those of a serial loop, bit for bit. A failure in a
+      // cell (return map, det F <= 0) is rethrown after the loop. Ranges of
+      // 8 cells, not a pipeline of small chunks that hands each result to
+      // a copier (WorkStream): a 2d cell takes about a microsecond, and the
+      // pipeline's synchronisation cost 6 % of the 2d study's wall time.
+      cell_contributions.resize(own_cells.size());
+      dealii::parallel::apply_to_subranges(
+        0u,
+        static_cast<unsigned int>(own_cells.size()),
+        [&](const unsigned int begin, const unsigned int end) {
+          dealii::Vector<double>               u_cell(n_dofs);
+          std::vector<materials::PlasticState> old(n_q), updated;
+          for (unsigned int c = begin; c < end; ++c)
             {
-              scratch.u_cell.reinit(n_dofs);
-              scratch.old.resize(n_q);
-              cell->get_dof_indices(copy.dofs);
-              for (unsigned int i = 0; i < n_dofs; ++i)
-                scratch.u_cell[i] = trial.solution[copy.dofs[i]];
-              const unsigned int first = cell->active_cell_index() * n_q;
-              for (unsigned int q = 0; q < n_q; ++q)
-                scratch.old[q] = accepted.plastic[first + q];
-              element->cell_system(cell_gradients[cell->active_cell_index()],
-                                   scratch.u_cell,
-                                   scratch.old,
-                                   scratch.updated,
-                                   copy.r_cell,
-                                   with_matrix ? &copy.K_cell : nullptr);
-              for (unsigned int q = 0; q < n_q; ++q)
-                updated_plastic[first + q] = scratch.updated[q];
-            }
-          catch (...)
-            {
-              copy.failure = std::current_exception();
+              const auto       &cell = own_cells[c];
+              CellContribution &copy = cell_contributions[c];
+              copy.failure           = nullptr;
+              copy.dofs.resize(n_dofs);
+              try
+                {
+                  cell->get_dof_indices(copy.dofs);
+                  for (unsigned int i = 0; i < n_dofs; ++i)
+                    u_cell[i] = trial.solution[copy.dofs[i]];
+                  const unsigned int first = cell->active_cell_index() * n_q;
+                  for (unsigned int q = 0; q < n_q; ++q)
+                    old[q] = accepted.plastic[first + q];
+                  element->cell_system(
+                    cell_gradients[cell->active_cell_index()],
+                    u_cell,
+                    old,
+                    updated,
+                    copy.r_cell,
+                    with_matrix ? &copy.K_cell : nullptr);
+                  for (unsigned int q = 0; q < n_q; ++q)
+                    updated_plastic[first + q] = updated[q];
+                }
+              catch (...)
+                {
+                  copy.failure = std::current_exception();
+                }
             }
         },
-        [&](const Copy &copy) {
-          if (copy.failure)
-            {
-              if (!failure)
-                failure = copy.failure;
-              return;
-            }
-          if (failure)
-            return;
-          for (unsigned int i = 0; i < n_dofs; ++i)
-            full_residual[copy.dofs[i]] += copy.r_cell[i];
-          if (with_matrix)
-            add_to_tangent(copy.K_cell, copy.r_cell, copy.dofs);
-          else
-            newton_constraints->distribute_local_to_global(copy.r_cell,
-                                                           copy.dofs,
-                                                           rhs);
-        },
-        Scratch(),
-        Copy());
+        8);
+      std::exception_ptr failure;
+      for (const CellContribution &copy : cell_contributions)
+        if (copy.failure)
+          {
+            failure = copy.failure;
+            break;
+          }
+      if (!failure)
+        for (const CellContribution &copy : cell_contributions)
+          {
+            for (unsigned int i = 0; i < n_dofs; ++i)
+              full_residual[copy.dofs[i]] += copy.r_cell[i];
+            if (with_matrix)
+              add_to_tangent(copy.K_cell, copy.r_cell, copy.dofs);
+            else
+              newton_constraints->distribute_local_to_global(copy.r_cell,
+                                                             copy.dofs,
+                                                             rhs);
+          }
       // A failure anywhere fails the assembly on every process. The
       // distributed matrix sends what it holds for other processes first,
       // so that nothing of this assembly stays behind for the next one.

@@ -8,6 +8,7 @@
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -22,6 +23,7 @@
 #include <surfin/wear/rigid_surface_contact.h>
 #include <surfin/wear/tool_surface.h>
 
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -333,6 +335,19 @@ namespace surfin
       /// The F-bar shape gradients of every cell on the reference mesh: the
       /// sheet is total Lagrangian between rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
+      /// This process' cells (on one process, all of them).
+      std::vector<typename dealii::DoFHandler<dim>::active_cell_iterator>
+        own_cells;
+      /// What each of own_cells adds to the residual and the tangent in an
+      /// assembly.
+      struct CellContribution
+      {
+        std::vector<dealii::types::global_dof_index> dofs;
+        dealii::Vector<double>                       r_cell;
+        dealii::FullMatrix<double>                   K_cell;
+        std::exception_ptr                           failure;
+      };
+      std::vector<CellContribution> cell_contributions;
       /// The Newton tangent's solves ('solver/linear solver', automatic
       /// resolved).
       solid::TangentSolver::Method linear_solver =
