@@ -15,10 +15,15 @@ the wear-depth maps after 10k cycles (figure 3.18).
 
 Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
        [--element-size 0.025] [--cycles-per-passover 5000] [--processes 1]
-       [--tool-wear swept|periodic]
-With --tool-wear the files carry its name (the scene's setting otherwise)."""
+       [--tool-wear swept|periodic] [--directions 0 30 flat] [--output DIR]
+With --tool-wear the files carry its name (the scene's setting otherwise).
+With --output DIR the runs are kept in DIR, one folder each; a run that
+completed there before is not run again, so a study at a fine mesh can be
+run one direction at a time. The report covers every run found in DIR;
+--directions chooses which of them to run now."""
 import argparse
 import glob
+import json
 import os
 import sys
 import tempfile
@@ -53,6 +58,33 @@ def run(args, folder, law, settings):
                                 "output/print timing=false"]
                     + ([f"wear/tool wear={args.tool_wear}"] if args.tool_wear else []),
                     mpirun(args.processes) if args.processes > 1 else ())
+    with open(os.path.join(folder, "failure.txt"), "w") as f:
+        f.write(run["error"])
+    return collect(folder, run)
+
+
+def completed_before(folder):
+    """Whether the run in @p folder reached its target cycles."""
+    path = os.path.join(folder, "summary.json")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        return json.load(f)["completed"]
+
+
+def kept(folder):
+    """What run() returned for the run kept in @p folder."""
+    with open(os.path.join(folder, "summary.json")) as f:
+        summary = json.load(f)
+    failure = os.path.join(folder, "failure.txt")
+    error = open(failure).read() if os.path.exists(failure) else ""
+    history = os.path.exists(os.path.join(folder, "wear_history.csv"))
+    return {"summary": summary, "history": history, "error": error}
+
+
+def collect(folder, run):
+    """The passovers, the cycles and worn volume before each, and the last
+    tool of the run in @p folder."""
     if not run["history"]:
         return {"history": None, "failure": run["error"]}
     history = read_csv(os.path.join(folder, "wear_history.csv"))
@@ -69,12 +101,22 @@ def main():
     parser.add_argument("--cycles-per-passover", type=float, default=5000)
     parser.add_argument("--processes", type=int, default=1)
     parser.add_argument("--tool-wear", choices=["swept", "periodic"])
+    parser.add_argument("--directions", nargs="+", choices=["0", "30", "flat"], default=["0", "30", "flat"])
+    parser.add_argument("--output", default=None)
     args = parser.parse_args()
 
     results = {}
     with tempfile.TemporaryDirectory() as tmp:
         for k, (direction, law, settings) in enumerate(RUNS):
-            results[(direction, law)] = run(args, os.path.join(tmp, f"run{k}"), law, settings)
+            folder = os.path.join(args.output or tmp, f"run{k}")
+            if direction.split()[0] not in args.directions:
+                if os.path.exists(os.path.join(folder, "wear_history.csv")):
+                    results[(direction, law)] = collect(folder, kept(folder))
+                continue
+            if completed_before(folder):
+                results[(direction, law)] = collect(folder, kept(folder))
+            else:
+                results[(direction, law)] = run(args, folder, law, settings)
             r = results[(direction, law)]
             print(direction, law, r["history"] and r["history"]["m"], r["failure"], flush=True)
     completed = {key: r for key, r in results.items() if r["history"]}
@@ -141,7 +183,11 @@ def main():
                 "mu_bar at the last passover | "
                 "cycles reached | d_W^max then (nm) | total worn volume (mm^3) | passovers | Newton iterations | "
                 "wall time (s) | stopped |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
-        for (direction, law), r in results.items():
+        for direction, law, _ in RUNS:
+            r = results.get((direction, law))
+            if r is None:
+                f.write(f"| {direction} | {law} | | | | | | | | | | | not run |\n")
+                continue
             h = r["history"]
             if h is None:
                 f.write(f"| {direction} | {law} | | | | | 0 | | | | | | {r['failure']} |\n")
