@@ -11,6 +11,16 @@ def mpirun(processes):
     return ["mpirun", "-np", str(processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
 
 
+def completed(folder):
+    """Whether the run in @p folder reached its target cycles (its
+    summary.json says so)."""
+    path = os.path.join(folder, "summary.json")
+    if not os.path.exists(path):
+        return False
+    with open(path) as f:
+        return json.load(f)["completed"]
+
+
 def run_scene(binary, scene, folder, settings, launcher=(), environment=None):
     """Runs @p scene into @p folder with no sheet VTU and the extra
     "subsection/name=value" @p settings, started by @p launcher (e.g.

@@ -36,7 +36,7 @@ import matplotlib.pyplot as plt
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "contrib", "plotting"))
 from plot_wear import before_each_passover, read_csv  # noqa: E402
-from wear_runover_runs import mpirun, run_scene  # noqa: E402
+from wear_runover_runs import completed, mpirun, run_scene  # noqa: E402
 
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/scarab_honeycomb_3d.prm")
 # The flat tool with the cut-out of the 0 deg honeycomb (lambda = p, lambda_lat = sqrt(3) p).
@@ -61,15 +61,6 @@ def run(args, folder, law, settings):
     with open(os.path.join(folder, "failure.txt"), "w") as f:
         f.write(run["error"])
     return collect(folder, run)
-
-
-def completed_before(folder):
-    """Whether the run in @p folder reached its target cycles."""
-    path = os.path.join(folder, "summary.json")
-    if not os.path.exists(path):
-        return False
-    with open(path) as f:
-        return json.load(f)["completed"]
 
 
 def kept(folder):
@@ -113,19 +104,19 @@ def main():
                 if os.path.exists(os.path.join(folder, "wear_history.csv")):
                     results[(direction, law)] = collect(folder, kept(folder))
                 continue
-            if completed_before(folder):
+            if completed(folder):
                 results[(direction, law)] = collect(folder, kept(folder))
             else:
                 results[(direction, law)] = run(args, folder, law, settings)
             r = results[(direction, law)]
             print(direction, law, r["history"] and r["history"]["m"], r["failure"], flush=True)
-    completed = {key: r for key, r in results.items() if r["history"]}
+    finished = {key: r for key, r in results.items() if r["history"]}
 
     tag = f"{1000 * args.element_size:g}um" + (f"_{args.tool_wear}" if args.tool_wear else "")
     stem = os.path.join(ROOT, "doc", "benchmarks", "wear_runover_scarab_study")
     styles = {"0 deg": "o-", "30 deg": "s--", "flat": "^:"}
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
-    for (direction, law), r in completed.items():
+    for (direction, law), r in finished.items():
         label = f"{direction}, {law}"
         axes[0 if law == "dissipation" else 1].plot(r["before"], r["history"]["m"], styles[direction], label=label)
         axes[2].plot(r["before"], r["history"]["mu_x"], styles[direction], label=label)
@@ -140,7 +131,7 @@ def main():
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     for ax, direction in zip(axes, ["0 deg", "30 deg"]):
         for law in ["dissipation", "pressure"]:
-            r = completed.get((direction, law))
+            r = finished.get((direction, law))
             if r is None:
                 continue
             ax.plot(r["worn"], r["history"]["m"], "o-" if law == "dissipation" else "s--", label=law)
@@ -154,14 +145,14 @@ def main():
     fig, axes = plt.subplots(3, 2, figsize=(12, 10))
     for ax, key in zip(axes.flat, [("0 deg", "dissipation"), ("0 deg", "pressure"), ("30 deg", "dissipation"),
                                    ("30 deg", "pressure"), ("flat", "dissipation")]):
-        if key not in completed:
+        if key not in finished:
             ax.set_title(f"{key[0]}, {key[1]}: no passover completed")
             ax.axis("off")
             continue
-        tool = completed[key]["tool"]
+        tool = finished[key]["tool"]
         im = ax.tricontourf(tool["x"], tool["z"], [1e6 * w for w in tool["wear_depth"]], 30)
         fig.colorbar(im, ax=ax, label="wear depth (nm)")
-        cycles = completed[key]["history"]["cycles"][-1]
+        cycles = finished[key]["history"]["cycles"][-1]
         ax.set_title(f"{key[0]}, {key[1]}: after {cycles:.0f} cycles")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("z (mm)")
@@ -196,12 +187,12 @@ def main():
                     f"{h['mu_x'][-1]:.4f} | {h['cycles'][-1]:.0f} | {1e6 * h['max_wear_depth'][-1]:.2f} | "
                     f"{r['summary']['worn_volume']:.3e} | {len(h['m'])} | {int(sum(h['newton']))} | "
                     f"{r['summary']['wall_time']:.0f} | {r['failure'] or 'no'} |\n")
-        if ("flat", "dissipation") in completed:
-            flat = completed[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
+        if ("flat", "dissipation") in finished:
+            flat = finished[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
             f.write("\nd_W^max of the structured tool against the flat one (dissipation law, each at the cycles "
                     "it reached): " + ", ".join(
-                        f"{d} {completed[(d, 'dissipation')]['history']['max_wear_depth'][-1] / flat:.1f} times"
-                        for d in ["0 deg", "30 deg"] if (d, "dissipation") in completed) + ".\n")
+                        f"{d} {finished[(d, 'dissipation')]['history']['max_wear_depth'][-1] / flat:.1f} times"
+                        for d in ["0 deg", "30 deg"] if (d, "dissipation") in finished) + ".\n")
         f.write("\n"
                 f"![friction against cycles](wear_runover_scarab_study_{tag}_friction.png)\n\n"
                 f"![m_bar against worn volume](wear_runover_scarab_study_{tag}_worn_volume.png)\n\n"

@@ -19,6 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from wear_runover_runs import completed
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/sinusoid_0deg_2d.prm")
@@ -27,14 +28,6 @@ SCENE = os.path.join(ROOT, "parameter_files/wear_runover/sinusoid_0deg_2d.prm")
 def read_csv(path):
     with open(path) as f:
         return list(csv.DictReader(f))
-
-
-def completed(folder):
-    path = os.path.join(folder, "summary.json")
-    if not os.path.exists(path):
-        return False
-    with open(path) as f:
-        return json.load(f)["completed"]
 
 
 def report(folder):
