@@ -67,8 +67,10 @@ def kept(folder):
     """What run() returned for the run kept in @p folder."""
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
-    failure = os.path.join(folder, "failure.txt")
-    error = open(failure).read() if os.path.exists(failure) else ""
+    error = ""
+    if os.path.exists(os.path.join(folder, "failure.txt")):
+        with open(os.path.join(folder, "failure.txt")) as f:
+            error = f.read()
     history = os.path.exists(os.path.join(folder, "wear_history.csv"))
     return {"summary": summary, "history": history, "error": error}
 
@@ -100,14 +102,13 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for k, (direction, law, settings) in enumerate(RUNS):
             folder = os.path.join(args.output or tmp, f"run{k}")
-            if direction.split()[0] not in args.directions:
-                if os.path.exists(os.path.join(folder, "wear_history.csv")):
-                    results[(direction, law)] = collect(folder, kept(folder))
-                continue
-            if completed(folder):
+            chosen = direction.split()[0] in args.directions
+            if completed(folder) or (not chosen and os.path.exists(os.path.join(folder, "wear_history.csv"))):
                 results[(direction, law)] = collect(folder, kept(folder))
-            else:
+            elif chosen:
                 results[(direction, law)] = run(args, folder, law, settings)
+            else:
+                continue
             r = results[(direction, law)]
             print(direction, law, r["history"] and r["history"]["m"], r["failure"], flush=True)
     finished = {key: r for key, r in results.items() if r["history"]}
