@@ -339,17 +339,39 @@ namespace surfin
         "period x",
         "0",
         dealii::Patterns::Double(),
-        "The measured structure's period along x (sliding), lambda of the "
-        "cut-out. Periodic rule: crop. The file must cover a whole number of "
-        "periods (its last node may repeat the first of the next period), "
-        "the period a whole number of spacings; the cut-out uses the first "
-        "period. The structure must be periodic and measured level (no tilt "
-        "is removed).");
+        "The cut-out's length along x (sliding), lambda, a whole number of "
+        "spacings; the cut-out starts at the file's first node. With the crop "
+        "rule, the measured structure's period: the file must cover a whole "
+        "number of periods (its last node may repeat the first of the next "
+        "period). With detrend and blend, any length the file covers with "
+        "the blend width beyond it.");
       prm.declare_entry("period z",
                         "0",
                         dealii::Patterns::Double(),
-                        "The structure's lateral period, lambda_lat; as "
+                        "The cut-out's lateral length, lambda_lat; as "
                         "period x.");
+      prm.declare_entry(
+        "periodic rule",
+        "crop",
+        dealii::Patterns::Selection("crop|detrend and blend"),
+        "How the measurement becomes a periodic cut-out. crop: the first "
+        "period as measured, for a structure measured level and periodic at "
+        "period x/z (no tilt is removed; a mismatch at the periodic seam "
+        "stays a step). detrend and blend: the least-squares plane of all "
+        "the file's heights is removed, and in a strip of 'blend width' at "
+        "the start of each direction the measurement blends over into the "
+        "one a period further on (weights 3t^2 - 2t^3), so that the periodic "
+        "extension continues the measurement across the seam with its value "
+        "and slope. The output folder's measured_surface.csv shows the "
+        "heights and the measurement's weight at each node (1 outside the "
+        "strips).");
+      prm.declare_entry("blend width",
+                        "0",
+                        dealii::Patterns::Double(),
+                        "detrend and blend: the width of the blending strips "
+                        "(in the length unit, rounded to whole spacings), at "
+                        "least 2 spacings and at most half of period x and "
+                        "of period z.");
       prm.leave_subsection();
     }
 
@@ -432,7 +454,9 @@ namespace surfin
               {
                 throw InputError("file", error.what());
               }
-            std::array<unsigned int, 2>       nodes;
+            const bool blended =
+              prm.get("periodic rule") == "detrend and blend";
+            std::array<unsigned int, 2>       nodes, blend_nodes = {{0, 0}};
             const std::array<const char *, 2> names = {
               {"period x", "period z"}};
             for (unsigned int d = 0; d < 2; ++d)
@@ -452,17 +476,44 @@ namespace surfin
                 require_parameter(available >= nodes[d],
                                   names[d],
                                   "is longer than " + file + " covers");
-                require_parameter(
-                  available % nodes[d] == 0 || available % nodes[d] == 1,
-                  names[d],
-                  "cropping needs whole periods: " + file + " is " +
-                    std::to_string(available) +
-                    " nodes wide, not a whole number of periods of " +
-                    std::to_string(nodes[d]) +
-                    " nodes (or one more, the repeated end)");
+                if (blended)
+                  {
+                    const double width =
+                      unit * get_positive_double(prm, "blend width");
+                    blend_nodes[d] =
+                      static_cast<unsigned int>(std::lround(width / spacing));
+                    require_parameter(blend_nodes[d] >= 2 &&
+                                        2 * blend_nodes[d] <= nodes[d],
+                                      "blend width",
+                                      "must span at least 2 grid spacings (" +
+                                        std::to_string(spacing / unit) +
+                                        ") and at most half of " + names[d] +
+                                        ", is " + prm.get("blend width"));
+                    require_parameter(
+                      available >= nodes[d] + blend_nodes[d],
+                      names[d],
+                      "and the blend width beyond it are longer than " + file +
+                        " covers (" + std::to_string(available) + " nodes in " +
+                        (d == 0 ? "x" : "z") + ", " +
+                        std::to_string(nodes[d] + blend_nodes[d]) +
+                        " needed): detrend and blend takes each strip's "
+                        "other side from a period further on");
+                  }
+                else
+                  require_parameter(
+                    available % nodes[d] == 0 || available % nodes[d] == 1,
+                    names[d],
+                    "cropping needs whole periods: " + file + " is " +
+                      std::to_string(available) +
+                      " nodes wide, not a whole number of periods of " +
+                      std::to_string(nodes[d]) +
+                      " nodes (or one more, the repeated end)");
               }
             measured = std::make_shared<const Topography>(
-              crop(data, nodes[0], nodes[1]));
+              blended
+                ? detrend_and_blend(
+                    data, nodes[0], nodes[1], blend_nodes[0], blend_nodes[1])
+                : crop(data, nodes[0], nodes[1]));
           });
         }
       if (shape == "honeycomb")

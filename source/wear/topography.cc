@@ -1,11 +1,14 @@
 #include <surfin/wear/topography.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <stdexcept>
+#include <string>
 
 namespace surfin
 {
@@ -231,6 +234,134 @@ namespace surfin
       for (unsigned int k = 0; k < n_z; ++k)
         for (unsigned int i = 0; i < n_x; ++i)
           t.heights.push_back(topography.height(i, k));
+      return t;
+    }
+
+
+    void
+    write_topography(const Topography &topography, const std::string &file)
+    {
+      std::ofstream out(file);
+      out << std::setprecision(12)
+          << "# removed plane h = " << topography.removed_plane[0] << " + "
+          << topography.removed_plane[1] << " x + "
+          << topography.removed_plane[2]
+          << " z (mm); measured_weight: the weight of the node's own "
+             "measurement in its height\nx,z,height,measured_weight\n";
+      for (unsigned int k = 0; k < topography.n_z; ++k)
+        for (unsigned int i = 0; i < topography.n_x; ++i)
+          out << i * topography.dx << ',' << k * topography.dz << ','
+              << topography.height(i, k) << ','
+              << (topography.measured_weight.empty()
+                    ? 1.0
+                    : topography.measured_weight[k * topography.n_x + i])
+              << '\n';
+    }
+
+
+    Topography
+    detrend_and_blend(const Topography  &topography,
+                      const unsigned int n_x,
+                      const unsigned int n_z,
+                      const unsigned int blend_x,
+                      const unsigned int blend_z)
+    {
+      const std::array<unsigned int, 2> period = {{n_x, n_z}},
+                                        blend  = {{blend_x, blend_z}},
+                                        held   = {
+                                            {topography.n_x, topography.n_z}};
+      const char *const name[2] = {"x", "z"};
+      for (unsigned int d = 0; d < 2; ++d)
+        {
+          if (blend[d] < 2 || 2 * blend[d] > period[d])
+            throw std::runtime_error(
+              std::string("the blending strip in ") + name[d] + " spans " +
+              std::to_string(blend[d]) +
+              " grid spacings; it must span at least 2 and at most half the "
+              "period (" +
+              std::to_string(period[d]) + " spacings)");
+          if (held[d] < period[d] + blend[d])
+            throw std::runtime_error(
+              std::string("detrend and blend takes the strip's other side "
+                          "from beyond the period: in ") +
+              name[d] + " it needs " + std::to_string(period[d] + blend[d]) +
+              " nodes (the period and the strip), the topography holds " +
+              std::to_string(held[d]));
+        }
+
+      // 1. The least-squares plane a + b x + c z: the normal equations in
+      // coordinates about the centroid of the nodes (so that they decouple
+      // into the mean and a 2 x 2 system for the slopes).
+      const double x_mean = 0.5 * (topography.n_x - 1) * topography.dx,
+                   z_mean = 0.5 * (topography.n_z - 1) * topography.dz;
+      double h_mean = 0.0, s_xx = 0.0, s_xz = 0.0, s_zz = 0.0, s_xh = 0.0,
+             s_zh = 0.0;
+      for (unsigned int k = 0; k < topography.n_z; ++k)
+        for (unsigned int i = 0; i < topography.n_x; ++i)
+          h_mean += topography.height(i, k);
+      h_mean /= topography.heights.size();
+      for (unsigned int k = 0; k < topography.n_z; ++k)
+        for (unsigned int i = 0; i < topography.n_x; ++i)
+          {
+            const double x = i * topography.dx - x_mean,
+                         z = k * topography.dz - z_mean,
+                         h = topography.height(i, k) - h_mean;
+            s_xx += x * x;
+            s_xz += x * z;
+            s_zz += z * z;
+            s_xh += x * h;
+            s_zh += z * h;
+          }
+      // A single row (or column) of nodes has no slope across it.
+      const double determinant = s_xx * s_zz - s_xz * s_xz;
+      double       b = 0.0, c = 0.0;
+      if (determinant > 0.0)
+        {
+          b = (s_zz * s_xh - s_xz * s_zh) / determinant;
+          c = (s_xx * s_zh - s_xz * s_xh) / determinant;
+        }
+      else if (s_xx > 0.0)
+        b = s_xh / s_xx;
+      const double a         = h_mean - b * x_mean - c * z_mean;
+      Topography   detrended = topography;
+      for (unsigned int k = 0; k < topography.n_z; ++k)
+        for (unsigned int i = 0; i < topography.n_x; ++i)
+          detrended.heights[k * topography.n_x + i] -=
+            a + b * i * topography.dx + c * k * topography.dz;
+
+      // 2. The blend in x over the rows the blend in z needs, then in z.
+      auto own_weight = [](const unsigned int i, const unsigned int strip) {
+        if (i >= strip)
+          return 1.0;
+        const double t = static_cast<double>(i) / strip;
+        return t * t * (3.0 - 2.0 * t);
+      };
+      Topography along_x;
+      along_x.n_x = n_x;
+      along_x.n_z = n_z + blend_z;
+      along_x.dx  = topography.dx;
+      along_x.dz  = topography.dz;
+      for (unsigned int k = 0; k < along_x.n_z; ++k)
+        for (unsigned int i = 0; i < n_x; ++i)
+          {
+            const double w = own_weight(i, blend_x);
+            along_x.heights.push_back(w * detrended.height(i, k) +
+                                      (1.0 - w) * detrended.height(i + n_x, k));
+          }
+      Topography t;
+      t.n_x           = n_x;
+      t.n_z           = n_z;
+      t.dx            = topography.dx;
+      t.dz            = topography.dz;
+      t.removed_plane = {{a, b, c}};
+      for (unsigned int k = 0; k < n_z; ++k)
+        for (unsigned int i = 0; i < n_x; ++i)
+          {
+            const double w = own_weight(k, blend_z);
+            t.heights.push_back(w * along_x.height(i, k) +
+                                (1.0 - w) * along_x.height(i, k + n_z));
+            t.measured_weight.push_back(w * own_weight(i, blend_x));
+          }
       return t;
     }
   } // namespace wear

@@ -1838,6 +1838,17 @@ namespace surfin
                          "is true, but there is no " + dir + "/restart.bin");
       if (!parameters.resume)
         write_tool(0);
+      if (const auto &measured = parameters.tool.measured)
+        {
+          if (is_root())
+            write_topography(*measured, dir + "/measured_surface.csv");
+          if (!measured->measured_weight.empty())
+            std::cout << "measured surface made periodic by detrend and "
+                         "blend: removed a plane of slopes "
+                      << measured->removed_plane[1] << " along x and "
+                      << measured->removed_plane[2]
+                      << " along z (measured_surface.csv)" << std::endl;
+        }
 
       std::cout << "wear_runover " << dim << "d: cut-out " << period_x;
       if (dim == 3)

@@ -48,7 +48,8 @@ namespace surfin
       /// honeycomb_sampling_spacing().
       double sampling_spacing = 0.0;
       /// The measured surface (subsection "measured surface"), read and
-      /// cropped to one period when the parameters are parsed.
+      /// made periodic (crop or detrend and blend) when the parameters are
+      /// parsed.
       std::shared_ptr<const Topography> measured;
 
       static void
