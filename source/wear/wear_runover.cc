@@ -1,5 +1,6 @@
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -147,24 +148,35 @@ namespace surfin
         }
       // colorize: x = 0 / x = lambda are 0 / 1, bottom / top 2 / 3, z = 0 /
       // z = lambda_lat 4 / 5.
-      dealii::GridGenerator::subdivided_hyper_rectangle(
-        triangulation, steps, p1, p2, true);
-      initial_vertices = triangulation.get_vertices();
+      if (distributed())
+        {
+          // p4est's: the coarse mesh is the mesh (it is never refined), its
+          // cells shared out along p4est's space-filling curve; the
+          // periodic faces make the neighbours across x = 0 / lambda (and
+          // z) ghosts of each other.
+          auto mesh =
+            std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(
+              communicator);
+          dealii::GridGenerator::subdivided_hyper_rectangle(
+            *mesh, steps, p1, p2, true);
+          std::vector<dealii::GridTools::PeriodicFacePair<
+            typename dealii::Triangulation<dim>::cell_iterator>>
+            pairs;
+          dealii::GridTools::collect_periodic_faces(*mesh, 0, 1, 0, pairs);
+          if (dim == 3)
+            dealii::GridTools::collect_periodic_faces(
+              *mesh, 4, 5, dim - 1, pairs);
+          mesh->add_periodicity(pairs);
+          triangulation = std::move(mesh);
+        }
+      else
+        {
+          triangulation = std::make_unique<dealii::Triangulation<dim>>();
+          dealii::GridGenerator::subdivided_hyper_rectangle(
+            *triangulation, steps, p1, p2, true);
+        }
+      initial_vertices = triangulation->get_vertices();
       grid_vertices    = initial_vertices;
-
-      // Equal contiguous ranges of cells: the mesh is numbered x fastest and
-      // z (3d) or y (2d) slowest, so the ranges are slabs, and the
-      // processes share the bottom's contact points alike in 3d.
-      const unsigned int n_cells = triangulation.n_active_cells();
-      first_cell.resize(n_processes + 1);
-      for (unsigned int p = 0; p <= n_processes; ++p)
-        first_cell[p] = static_cast<unsigned int>(
-          (static_cast<std::uint64_t>(n_cells) * p) / n_processes);
-      for (const auto &cell : triangulation.active_cell_iterators())
-        cell->set_subdomain_id(std::upper_bound(first_cell.begin(),
-                                                first_cell.end(),
-                                                cell->active_cell_index()) -
-                               first_cell.begin() - 1);
     }
 
 
@@ -176,14 +188,20 @@ namespace surfin
       const bool                               for_updates,
       const bool                               fix_master) const
     {
-      constraints.clear();
+      // The lines of this process' relevant unknowns (on several processes
+      // the top's lists hold all processes' unknowns).
+      constraints.reinit(locally_relevant_dofs);
       constraints.merge(periodicity);
+      auto free = [&](const dealii::types::global_dof_index dof) {
+        return locally_relevant_dofs.is_element(dof) &&
+               !constraints.is_constrained(dof);
+      };
       // u_z = 0 on the top (empty unless fixed in z, 3d).
       for (const auto dof : top_z_dofs)
-        if (!constraints.is_constrained(dof))
+        if (free(dof))
           constraints.add_line(dof);
       for (const auto dof : top_y_dofs)
-        if (dof != master_dof && !constraints.is_constrained(dof))
+        if (dof != master_dof && free(dof))
           {
             constraints.add_line(dof);
             constraints.add_entry(dof, master_dof, 1.0);
@@ -191,13 +209,14 @@ namespace surfin
       if (for_updates)
         {
           for (const auto dof : top_x_dofs)
-            if (!constraints.is_constrained(dof))
+            if (free(dof))
               constraints.add_line(dof);
           if (fix_master)
             {
-              constraints.add_line(master_dof);
+              if (free(master_dof))
+                constraints.add_line(master_dof);
               if (closing_anchor_dof != dealii::numbers::invalid_dof_index &&
-                  !constraints.is_constrained(closing_anchor_dof))
+                  free(closing_anchor_dof))
                 constraints.add_line(closing_anchor_dof);
             }
         }
@@ -209,41 +228,50 @@ namespace surfin
     void
     WearRunover<dim>::setup_system()
     {
-      dof_handler.reinit(triangulation);
+      dof_handler.reinit(*triangulation);
       dof_handler.distribute_dofs(fe);
+      locally_owned_dofs = dof_handler.locally_owned_dofs();
+      dealii::DoFTools::extract_locally_relevant_dofs(dof_handler,
+                                                      locally_relevant_dofs);
 
-      const dealii::FEValuesExtractors::Scalar x(0), y(1);
-      const dealii::IndexSet                   top_x =
-        dealii::DoFTools::extract_boundary_dofs(dof_handler,
-                                                fe.component_mask(x),
-                                                {3});
-      const dealii::IndexSet top_y =
-        dealii::DoFTools::extract_boundary_dofs(dof_handler,
-                                                fe.component_mask(y),
-                                                {3});
-      top_x_dofs.assign(top_x.begin(), top_x.end());
-      top_y_dofs.assign(top_y.begin(), top_y.end());
+      // The top's unknowns of all processes (each process finds those of
+      // its own and its ghost cells).
+      auto top_dofs = [&](const unsigned int component) {
+        const dealii::IndexSet here = dealii::DoFTools::extract_boundary_dofs(
+          dof_handler,
+          fe.component_mask(dealii::FEValuesExtractors::Scalar(component)),
+          {3});
+        std::vector<dealii::types::global_dof_index> all =
+          base::all_gather_concatenated(
+            std::vector<dealii::types::global_dof_index>(here.begin(),
+                                                         here.end()),
+            communicator);
+        std::sort(all.begin(), all.end());
+        all.erase(std::unique(all.begin(), all.end()), all.end());
+        return all;
+      };
+      top_x_dofs = top_dofs(0);
+      top_y_dofs = top_dofs(1);
       top_z_dofs.clear();
       if (dim == 3 && parameters.top_fixed_in_z)
-        {
-          const dealii::IndexSet top_z =
-            dealii::DoFTools::extract_boundary_dofs(
-              dof_handler,
-              fe.component_mask(dealii::FEValuesExtractors::Scalar(dim - 1)),
-              {3});
-          top_z_dofs.assign(top_z.begin(), top_z.end());
-        }
+        top_z_dofs = top_dofs(dim - 1);
       is_x_dof.assign(dof_handler.n_dofs(), false);
-      for (const auto dof :
-           dealii::DoFTools::extract_dofs(dof_handler, fe.component_mask(x)))
-        is_x_dof[dof] = true;
       is_y_dof.assign(dof_handler.n_dofs(), false);
-      for (const auto dof : dealii::DoFTools::extract_dofs(
-             dof_handler,
-             fe.component_mask(dealii::FEValuesExtractors::Scalar(1))))
-        is_y_dof[dof] = true;
+      std::vector<dealii::types::global_dof_index> cell_dofs(
+        fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (!cell->is_artificial())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int i = 0; i < cell_dofs.size(); ++i)
+              {
+                const unsigned int c   = fe.system_to_component_index(i).first;
+                is_x_dof[cell_dofs[i]] = c == 0;
+                is_y_dof[cell_dofs[i]] = c == 1;
+              }
+          }
 
-      dealii::AffineConstraints<double> periodicity;
+      dealii::AffineConstraints<double> periodicity(locally_relevant_dofs);
       make_x_z_periodicity_constraints(dof_handler, periodicity);
       periodicity.close();
       periodic_pairs.clear();
@@ -251,40 +279,49 @@ namespace surfin
         if (line.entries.size() == 1 && line.entries[0].second == 1.0)
           periodic_pairs.emplace_back(line.index, line.entries[0].first);
       // The master carrying the top's u_y: the first top u_y that
-      // periodicity leaves free.
+      // periodicity leaves free (the smallest of the processes' first).
       master_dof = dealii::numbers::invalid_dof_index;
       for (const auto dof : top_y_dofs)
-        if (!periodicity.is_constrained(dof))
+        if (locally_relevant_dofs.is_element(dof) &&
+            !periodicity.is_constrained(dof))
           {
             master_dof = dof;
             break;
           }
+      master_dof = dealii::Utilities::MPI::min(master_dof, communicator);
       closing_anchor_dof = dealii::numbers::invalid_dof_index;
       if (dim == 3 && !parameters.top_fixed_in_z)
         for (const auto &cell : dof_handler.active_cell_iterators())
-          for (const unsigned int v : cell->vertex_indices())
-            if (cell->vertex_dof_index(v, 1) == master_dof)
-              closing_anchor_dof = cell->vertex_dof_index(v, dim - 1);
+          if (!cell->is_artificial())
+            for (const unsigned int v : cell->vertex_indices())
+              if (cell->vertex_dof_index(v, 1) == master_dof)
+                closing_anchor_dof = cell->vertex_dof_index(v, dim - 1);
+      closing_anchor_dof =
+        dealii::Utilities::MPI::min(closing_anchor_dof, communicator);
       make_constraints(periodicity, solution_constraints, false, false);
       make_constraints(periodicity, force_control_constraints, true, false);
       make_constraints(periodicity, closing_constraints, true, true);
       newton_constraints = &force_control_constraints;
 
-      dealii::DynamicSparsityPattern dsp(dof_handler.n_dofs());
+      // Rows of this process' couplings: its relevant unknowns and the
+      // master, which the top's u_y of every process is tied to.
+      dealii::IndexSet rows = locally_relevant_dofs;
+      rows.add_index(master_dof);
+      dealii::DynamicSparsityPattern dsp(dof_handler.n_dofs(),
+                                         dof_handler.n_dofs(),
+                                         rows);
       if (distributed())
         {
           // The couplings of this process' cells, sent to the owners of
           // their rows.
-          locally_owned_dofs =
-            dealii::DoFTools::locally_owned_dofs_per_subdomain(
-              dof_handler)[this_process];
-          dealii::DoFTools::make_sparsity_pattern(
-            dof_handler, dsp, force_control_constraints, false, this_process);
-          dealii::SparsityTools::distribute_sparsity_pattern(
-            dsp,
-            locally_owned_dofs,
-            communicator,
-            dealii::complete_index_set(dof_handler.n_dofs()));
+          dealii::DoFTools::make_sparsity_pattern(dof_handler,
+                                                  dsp,
+                                                  force_control_constraints,
+                                                  false);
+          dealii::SparsityTools::distribute_sparsity_pattern(dsp,
+                                                             locally_owned_dofs,
+                                                             communicator,
+                                                             rows);
           distributed_system = std::make_unique<DistributedSystem>();
           distributed_system->matrix.reinit(locally_owned_dofs,
                                             locally_owned_dofs,
@@ -348,17 +385,17 @@ namespace surfin
       dealii::FEValues<dim> center_values(fe,
                                           dealii::QGauss<dim>(1),
                                           dealii::update_gradients);
-      cell_gradients.resize(triangulation.n_active_cells());
+      cell_gradients.resize(triangulation->n_active_cells());
       own_cells.clear();
       for (const auto &cell : dof_handler.active_cell_iterators())
-        {
-          if (cell->subdomain_id() == this_process)
+        if (cell->is_locally_owned())
+          {
             own_cells.push_back(cell);
-          fe_values.reinit(cell);
-          center_values.reinit(cell);
-          cell_gradients[cell->active_cell_index()].fill(fe_values,
-                                                         center_values);
-        }
+            fe_values.reinit(cell);
+            center_values.reinit(cell);
+            cell_gradients[cell->active_cell_index()].fill(fe_values,
+                                                           center_values);
+          }
     }
 
 
@@ -376,8 +413,8 @@ namespace surfin
       n_contact_points = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         for (const unsigned int f : cell->face_indices())
-          if (cell->subdomain_id() == this_process &&
-              cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == 2)
+          if (cell->is_locally_owned() && cell->face(f)->at_boundary() &&
+              cell->face(f)->boundary_id() == 2)
             {
               face_values.reinit(cell, f);
               ContactFace face;
@@ -424,7 +461,7 @@ namespace surfin
         }
       if (sheet_rezoned || moved)
         {
-          for (const auto &cell : triangulation.active_cell_iterators())
+          for (const auto &cell : triangulation->active_cell_iterators())
             for (const unsigned int v : cell->vertex_indices())
               cell->vertex(v) = initial_vertices[cell->vertex_index(v)];
           setup_reference_geometry();
@@ -435,7 +472,7 @@ namespace surfin
       tangent_solver->reset();
       const unsigned int n_q = dealii::Utilities::pow(2, dim);
       accepted.solution.reinit(dof_handler.n_dofs());
-      accepted.plastic.assign(triangulation.n_active_cells() * n_q,
+      accepted.plastic.assign(triangulation->n_active_cells() * n_q,
                               materials::PlasticState());
       accepted.contact.clear();
       for (const auto &face : contact_faces)
@@ -459,15 +496,14 @@ namespace surfin
       const dealii::FEValuesExtractors::Vector displacement(0);
       std::vector<dealii::Tensor<2, dim>>      grad_u(quadrature.size());
       double                                   largest = 0.0;
-      for (const auto &cell : dof_handler.active_cell_iterators())
-        if (cell->subdomain_id() == this_process)
-          {
-            fe_values.reinit(cell);
-            fe_values[displacement].get_function_gradients(accepted.solution,
-                                                           grad_u);
-            for (const auto &H : grad_u)
-              largest = std::max(largest, H.norm());
-          }
+      for (const auto &cell : own_cells)
+        {
+          fe_values.reinit(cell);
+          fe_values[displacement].get_function_gradients(accepted.solution,
+                                                         grad_u);
+          for (const auto &H : grad_u)
+            largest = std::max(largest, H.norm());
+        }
       return dealii::Utilities::MPI::max(largest, communicator);
     }
 
@@ -476,13 +512,38 @@ namespace surfin
     std::vector<materials::PlasticState>
     WearRunover<dim>::all_plastic_states() const
     {
-      const unsigned int n_q = dealii::Utilities::pow(2, dim);
       if (!distributed())
         return accepted.plastic;
-      const std::vector<materials::PlasticState> own(
-        accepted.plastic.begin() + first_cell[this_process] * n_q,
-        accepted.plastic.begin() + first_cell[this_process + 1] * n_q);
-      return base::all_gather_concatenated(own, communicator);
+      return all_cells(accepted.plastic);
+    }
+
+
+    template <int dim>
+    template <typename T>
+    std::vector<T>
+    WearRunover<dim>::all_cells(const std::vector<T> &per_point) const
+    {
+      const unsigned int        n_q = dealii::Utilities::pow(2, dim);
+      std::vector<unsigned int> cells;
+      std::vector<T>            own;
+      for (const auto &cell : own_cells)
+        {
+          const unsigned int c = cell->active_cell_index();
+          cells.push_back(c);
+          own.insert(own.end(),
+                     per_point.begin() + c * n_q,
+                     per_point.begin() + (c + 1) * n_q);
+        }
+      const std::vector<unsigned int> all_indices =
+        base::all_gather_concatenated(cells, communicator);
+      const std::vector<T> all_values =
+        base::all_gather_concatenated(own, communicator);
+      std::vector<T> result(triangulation->n_active_cells() * n_q);
+      for (unsigned int k = 0; k < all_indices.size(); ++k)
+        std::copy(all_values.begin() + k * n_q,
+                  all_values.begin() + (k + 1) * n_q,
+                  result.begin() + all_indices[k] * n_q);
+      return result;
     }
 
 
@@ -512,20 +573,31 @@ namespace surfin
       for (unsigned int i = 0; i < deformation_gradients.size(); ++i)
         old_states.push_back(
           relative_to_current(deformation_gradients[i], accepted_states[i]));
-      std::vector<typename PeriodicCellLocator<dim>::CellVertices> old_cells;
+      // Where the vertices are now: each process knows those of its own
+      // cells.
+      std::vector<unsigned int>       moved;
+      std::vector<dealii::Point<dim>> moved_to;
+      for (const auto &cell : own_cells)
+        for (const unsigned int v : cell->vertex_indices())
+          {
+            dealii::Point<dim> x = cell->vertex(v);
+            for (unsigned int d = 0; d < dim; ++d)
+              x[d] += accepted.solution[cell->vertex_dof_index(v, d)];
+            moved.push_back(cell->vertex_index(v));
+            moved_to.push_back(x);
+          }
+      moved    = base::all_gather_concatenated(moved, communicator);
+      moved_to = base::all_gather_concatenated(moved_to, communicator);
       std::vector<dealii::Point<dim>> current_vertices(
-        triangulation.n_vertices());
-      for (const auto &cell : dof_handler.active_cell_iterators())
+        triangulation->n_vertices());
+      for (unsigned int k = 0; k < moved.size(); ++k)
+        current_vertices[moved[k]] = moved_to[k];
+      std::vector<typename PeriodicCellLocator<dim>::CellVertices> old_cells;
+      for (const auto &cell : triangulation->active_cell_iterators())
         {
           old_cells.emplace_back();
           for (const unsigned int v : cell->vertex_indices())
-            {
-              dealii::Point<dim> x = cell->vertex(v);
-              for (unsigned int d = 0; d < dim; ++d)
-                x[d] += accepted.solution[cell->vertex_dof_index(v, d)];
-              current_vertices[cell->vertex_index(v)] = x;
-              old_cells.back()[v]                     = x;
-            }
+            old_cells.back()[v] = current_vertices[cell->vertex_index(v)];
         }
 
       // The top moves rigidly in x (dragged) and y (tied to the master);
@@ -534,7 +606,7 @@ namespace surfin
       dealii::Tensor<1, dim>                 shift;
       double                                 top_height = 0.0;
       unsigned int                           n_top      = 0;
-      for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &cell : triangulation->active_cell_iterators())
         for (const auto &face : cell->face_iterators())
           if (face->at_boundary() && face->boundary_id() == 2)
             {
@@ -573,7 +645,7 @@ namespace surfin
         {
           return false;
         }
-      for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &cell : triangulation->active_cell_iterators())
         for (const unsigned int v : cell->vertex_indices())
           cell->vertex(v) = positions[cell->vertex_index(v)];
       sheet_rezoned = true;
@@ -586,7 +658,7 @@ namespace surfin
       dealii::FEValues<dim>          fe_values(fe,
                                       quadrature,
                                       dealii::update_quadrature_points);
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : own_cells)
         {
           fe_values.reinit(cell);
           const unsigned int c = cell->active_cell_index();
@@ -873,7 +945,7 @@ namespace surfin
         }
 
       // F_ext presses down on the master: r = ... - f_ext = ... + force.
-      if (!newton_constraints->is_constrained(master_dof))
+      if (!master_fixed)
         rhs[master_dof] += force;
       full_residual[master_dof] += force;
 
@@ -1092,6 +1164,7 @@ namespace surfin
     {
       newton_constraints =
         fix_master ? &closing_constraints : &force_control_constraints;
+      master_fixed           = fix_master;
       const double tolerance = parameters.force_tolerance * applied_force;
       dealii::Vector<double> rhs, update(dof_handler.n_dofs());
       const double           max_penetration =
@@ -1597,20 +1670,23 @@ namespace surfin
     std::vector<dealii::Tensor<2, 3>>
     WearRunover<dim>::accepted_deformation_gradients() const
     {
-      std::vector<dealii::Tensor<2, 3>>            F;
+      const unsigned int                n_q = dealii::Utilities::pow(2, dim);
+      std::vector<dealii::Tensor<2, 3>> F(triangulation->n_active_cells() *
+                                          n_q);
       std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
       dealii::Vector<double>                       u_cell(fe.n_dofs_per_cell());
-      for (const auto &cell : dof_handler.active_cell_iterators())
+      for (const auto &cell : own_cells)
         {
-          const auto &gradients = cell_gradients[cell->active_cell_index()];
+          const unsigned int c         = cell->active_cell_index();
+          const auto        &gradients = cell_gradients[c];
           cell->get_dof_indices(dofs);
           for (unsigned int i = 0; i < dofs.size(); ++i)
             u_cell[i] = accepted.solution[dofs[i]];
-          for (unsigned int q = 0; q < gradients.JxW.size(); ++q)
-            F.push_back(
-              element->modified_deformation_gradient(gradients, u_cell, q));
+          for (unsigned int q = 0; q < n_q; ++q)
+            F[c * n_q + q] =
+              element->modified_deformation_gradient(gradients, u_cell, q);
         }
-      return F;
+      return distributed() ? all_cells(F) : F;
     }
 
 
@@ -1619,17 +1695,14 @@ namespace surfin
     WearRunover<dim>::write_sheet_vtu(const std::string &name) const
     {
       const unsigned int     n_q = dealii::Utilities::pow(2, dim);
-      dealii::Vector<double> von_mises(triangulation.n_active_cells()),
-        plastic_strain(triangulation.n_active_cells());
-      const std::vector<materials::PlasticState> states = all_plastic_states();
-      if (!is_root())
-        return;
+      dealii::Vector<double> von_mises(triangulation->n_active_cells()),
+        plastic_strain(triangulation->n_active_cells());
       const std::vector<dealii::Tensor<2, 3>> deformation_gradients =
         accepted_deformation_gradients();
-      for (unsigned int c = 0; c < triangulation.n_active_cells(); ++c)
-        for (unsigned int q = 0; q < n_q; ++q)
+      for (const auto &cell : own_cells)
+        for (unsigned int q = 0, c = cell->active_cell_index(); q < n_q; ++q)
           {
-            const auto                 &state = states[c * n_q + q];
+            const auto                 &state = accepted.plastic[c * n_q + q];
             const dealii::Tensor<2, 3> &F = deformation_gradients[c * n_q + q];
             const dealii::Tensor<2, 3>  sigma =
               material->piola_stress(F, state) * transpose(F) / determinant(F);
@@ -1653,9 +1726,17 @@ namespace surfin
                                interpretation);
       data_out.add_data_vector(von_mises, "von_Mises");
       data_out.add_data_vector(plastic_strain, "plastic_strain");
+      // Each process' cells; on several processes into one file by MPI I/O.
       data_out.build_patches();
-      std::ofstream out(parameters.output_directory + "/" + name + ".vtu");
-      data_out.write_vtu(out);
+      const std::string file =
+        parameters.output_directory + "/" + name + ".vtu";
+      if (distributed())
+        data_out.write_vtu_in_parallel(file, communicator);
+      else
+        {
+          std::ofstream out(file);
+          data_out.write_vtu(out);
+        }
     }
 
 
@@ -1853,7 +1934,7 @@ namespace surfin
       std::cout << "wear_runover " << dim << "d: cut-out " << period_x;
       if (dim == 3)
         std::cout << " x " << period_z;
-      std::cout << " mm, " << triangulation.n_active_cells() << " cells, "
+      std::cout << " mm, " << triangulation->n_active_cells() << " cells, "
                 << dof_handler.n_dofs() << " unknowns, "
                 << dealii::Utilities::MPI::sum(n_contact_points, communicator)
                 << " contact points, F_ext = " << applied_force
@@ -1887,7 +1968,7 @@ namespace surfin
             << "  \"stop_reason\": \"" << reason << "\",\n"
             << "  \"cut_out_length\": " << period_x << ",\n"
             << "  \"cut_out_width\": " << (dim == 3 ? period_z : 1.0) << ",\n"
-            << "  \"cells\": " << triangulation.n_active_cells() << ",\n"
+            << "  \"cells\": " << triangulation->n_active_cells() << ",\n"
             << "  \"unknowns\": " << dof_handler.n_dofs() << ",\n"
             << "  \"passovers\": " << results.size() << ",\n"
             << "  \"cycles\": " << cycles << ",\n";

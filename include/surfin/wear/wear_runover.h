@@ -157,17 +157,18 @@ namespace surfin
      * iterations of the contact multipliers until the penetration is below
      * its tolerance.
      *
-     * On several MPI processes the data stay replicated and the work is
-     * split: every process holds the whole sheet mesh, the solution, the
-     * tool and its wear grid (small: the sheet is one coarse mesh of some
-     * 10^4 cells); each one assembles its own contiguous range of cells and
-     * the contact points on their bottom faces, and the tangent is one
-     * Trilinos matrix distributed by rows, solved by GMRES with AMG. The
-     * residual, the forces and the worn volumes are summed over the
-     * processes, the Newton update is gathered, so every decision (Newton,
-     * line search, cut-back, rezoning) is taken alike on every process.
-     * p4est would not save memory here: it keeps the whole coarse mesh on
-     * every process as well.
+     * On several MPI processes the sheet is a
+     * parallel::distributed::Triangulation (p4est; its coarse mesh is the
+     * mesh, periodic in x and z): each process assembles the cells p4est
+     * gives it and the contact points on their bottom faces, and keeps the
+     * F-bar data of those cells only; the tangent is one Trilinos matrix
+     * distributed by rows, solved by GMRES with AMG. The displacement
+     * vectors, the residual and the tool with its wear grid stay replicated
+     * (a few numbers per unknown): the residual, the forces and the worn
+     * volumes are summed over the processes and the Newton update is
+     * gathered, so every decision (Newton, line search, cut-back,
+     * rezoning) is taken alike on every process. A rezone gathers the
+     * current vertices and the states of all cells.
      */
     template <int dim>
     class WearRunover
@@ -194,7 +195,7 @@ namespace surfin
       unsigned int
       n_cells() const
       {
-        return triangulation.n_active_cells();
+        return triangulation->n_active_cells();
       }
       unsigned int
       n_dofs() const
@@ -226,11 +227,10 @@ namespace surfin
 
       const MPI_Comm     communicator;
       const unsigned int n_processes, this_process;
-      /// Process p assembles the cells with active cell index in
-      /// [first_cell[p], first_cell[p + 1]) (their subdomain id is p).
-      std::vector<unsigned int> first_cell;
-      /// The rows of the distributed tangent this process owns.
-      dealii::IndexSet locally_owned_dofs;
+      /// The rows of the distributed tangent this process owns, and the
+      /// unknowns of its cells and their neighbours (all of them on one
+      /// process).
+      dealii::IndexSet locally_owned_dofs, locally_relevant_dofs;
       bool
       distributed() const
       {
@@ -251,7 +251,8 @@ namespace surfin
       std::unique_ptr<ElasticTool<dim>> elastic_tool;
       std::vector<double>               accepted_deflection, trial_deflection;
 
-      dealii::Triangulation<dim> triangulation;
+      /// The sheet's mesh: serial on one process, p4est's on several.
+      std::unique_ptr<dealii::Triangulation<dim>> triangulation;
       /// The vertices of the initial structured mesh: each passover starts
       /// from them, and a rezone puts them, moved with the top, on the
       /// current configuration.
@@ -281,8 +282,12 @@ namespace surfin
       /// the sheet (invalid_dof_index otherwise).
       dealii::types::global_dof_index closing_anchor_dof =
         dealii::numbers::invalid_dof_index;
+      /// The top's unknowns of all processes.
       std::vector<dealii::types::global_dof_index> top_x_dofs, top_y_dofs,
         top_z_dofs;
+      /// Whether the master is held (closing): its force is then a reaction.
+      bool master_fixed = false;
+      /// The x and y unknowns among this process' relevant ones.
       std::vector<bool> is_x_dof, is_y_dof;
       std::vector<std::pair<dealii::types::global_dof_index,
                             dealii::types::global_dof_index>>
@@ -332,8 +337,9 @@ namespace surfin
       };
       SheetState                           accepted, trial;
       std::vector<materials::PlasticState> updated_plastic;
-      /// The F-bar shape gradients of every cell on the reference mesh: the
-      /// sheet is total Lagrangian between rezones, so they stay.
+      /// The F-bar shape gradients of this process' cells on the reference
+      /// mesh (by active cell index): the sheet is total Lagrangian between
+      /// rezones, so they stay.
       std::vector<solid::FBarCellGradients<dim>> cell_gradients;
       /// This process' cells (on one process, all of them).
       std::vector<typename dealii::DoFHandler<dim>::active_cell_iterator>
@@ -379,12 +385,18 @@ namespace surfin
       /// only its own; collective).
       std::vector<materials::PlasticState>
       all_plastic_states() const;
+      /// The values at the quadrature points of all cells (by active cell
+      /// index, then quadrature point) from those of each process' own
+      /// cells in @p per_point (collective).
+      template <typename T>
+      std::vector<T>
+      all_cells(const std::vector<T> &per_point) const;
       /// The accepted contact histories of all processes' contact points,
       /// in the order of the processes (collective).
       std::vector<ContactPointHistory<dim>>
       all_contact_histories() const;
       /// The F-bar deformation gradient of the accepted state at every
-      /// quadrature point (QGauss(2), cell after cell).
+      /// quadrature point (QGauss(2), cell after cell; collective).
       std::vector<dealii::Tensor<2, 3>>
       accepted_deformation_gradients() const;
       /// Largest |F - I| (Frobenius) at a quadrature point of the accepted
