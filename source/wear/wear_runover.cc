@@ -149,31 +149,28 @@ namespace surfin
       // colorize: x = 0 / x = lambda are 0 / 1, bottom / top 2 / 3, z = 0 /
       // z = lambda_lat 4 / 5.
       if (distributed())
+        triangulation =
+          std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(
+            communicator);
+      else
+        triangulation = std::make_unique<dealii::Triangulation<dim>>();
+      dealii::GridGenerator::subdivided_hyper_rectangle(
+        *triangulation, steps, p1, p2, true);
+      if (distributed())
         {
-          // p4est's: the coarse mesh is the mesh (it is never refined), its
-          // cells shared out along p4est's space-filling curve; the
+          // p4est's mesh: the coarse mesh is the mesh (it is never refined),
+          // its cells shared out along p4est's space-filling curve; the
           // periodic faces make the neighbours across x = 0 / lambda (and
           // z) ghosts of each other.
-          auto mesh =
-            std::make_unique<dealii::parallel::distributed::Triangulation<dim>>(
-              communicator);
-          dealii::GridGenerator::subdivided_hyper_rectangle(
-            *mesh, steps, p1, p2, true);
           std::vector<dealii::GridTools::PeriodicFacePair<
             typename dealii::Triangulation<dim>::cell_iterator>>
             pairs;
-          dealii::GridTools::collect_periodic_faces(*mesh, 0, 1, 0, pairs);
+          dealii::GridTools::collect_periodic_faces(
+            *triangulation, 0, 1, 0, pairs);
           if (dim == 3)
             dealii::GridTools::collect_periodic_faces(
-              *mesh, 4, 5, dim - 1, pairs);
-          mesh->add_periodicity(pairs);
-          triangulation = std::move(mesh);
-        }
-      else
-        {
-          triangulation = std::make_unique<dealii::Triangulation<dim>>();
-          dealii::GridGenerator::subdivided_hyper_rectangle(
-            *triangulation, steps, p1, p2, true);
+              *triangulation, 4, 5, dim - 1, pairs);
+          triangulation->add_periodicity(pairs);
         }
       initial_vertices = triangulation->get_vertices();
       grid_vertices    = initial_vertices;
@@ -509,20 +506,12 @@ namespace surfin
 
 
     template <int dim>
-    std::vector<materials::PlasticState>
-    WearRunover<dim>::all_plastic_states() const
-    {
-      if (!distributed())
-        return accepted.plastic;
-      return all_cells(accepted.plastic);
-    }
-
-
-    template <int dim>
     template <typename T>
     std::vector<T>
     WearRunover<dim>::all_cells(const std::vector<T> &per_point) const
     {
+      if (!distributed())
+        return per_point;
       const unsigned int        n_q = dealii::Utilities::pow(2, dim);
       std::vector<unsigned int> cells;
       std::vector<T>            own;
@@ -566,9 +555,9 @@ namespace surfin
       // The old cells and quadrature points where they are now, with the
       // states relative to the current configuration.
       const std::vector<dealii::Tensor<2, 3>> deformation_gradients =
-        accepted_deformation_gradients();
+        all_cells(own_deformation_gradients());
       const std::vector<materials::PlasticState> accepted_states =
-        all_plastic_states();
+        all_cells(accepted.plastic);
       std::vector<materials::PlasticState> old_states;
       for (unsigned int i = 0; i < deformation_gradients.size(); ++i)
         old_states.push_back(
@@ -1668,7 +1657,7 @@ namespace surfin
 
     template <int dim>
     std::vector<dealii::Tensor<2, 3>>
-    WearRunover<dim>::accepted_deformation_gradients() const
+    WearRunover<dim>::own_deformation_gradients() const
     {
       const unsigned int                n_q = dealii::Utilities::pow(2, dim);
       std::vector<dealii::Tensor<2, 3>> F(triangulation->n_active_cells() *
@@ -1686,7 +1675,7 @@ namespace surfin
             F[c * n_q + q] =
               element->modified_deformation_gradient(gradients, u_cell, q);
         }
-      return distributed() ? all_cells(F) : F;
+      return F;
     }
 
 
@@ -1698,7 +1687,7 @@ namespace surfin
       dealii::Vector<double> von_mises(triangulation->n_active_cells()),
         plastic_strain(triangulation->n_active_cells());
       const std::vector<dealii::Tensor<2, 3>> deformation_gradients =
-        accepted_deformation_gradients();
+        own_deformation_gradients();
       for (const auto &cell : own_cells)
         for (unsigned int q = 0, c = cell->active_cell_index(); q < n_q; ++q)
           {

@@ -381,10 +381,6 @@ namespace surfin
       /// The contact points on the bottom faces of the current mesh.
       void
       setup_contact_faces();
-      /// The accepted plastic states of all cells (each process updates
-      /// only its own; collective).
-      std::vector<materials::PlasticState>
-      all_plastic_states() const;
       /// The values at the quadrature points of all cells (by active cell
       /// index, then quadrature point) from those of each process' own
       /// cells in @p per_point (collective).
@@ -395,10 +391,11 @@ namespace surfin
       /// in the order of the processes (collective).
       std::vector<ContactPointHistory<dim>>
       all_contact_histories() const;
-      /// The F-bar deformation gradient of the accepted state at every
-      /// quadrature point (QGauss(2), cell after cell; collective).
+      /// The F-bar deformation gradient of the accepted state at the
+      /// quadrature points (QGauss(2)) of this process' cells, by active
+      /// cell index and then quadrature point (the other cells' are zero).
       std::vector<dealii::Tensor<2, 3>>
-      accepted_deformation_gradients() const;
+      own_deformation_gradients() const;
       /// Largest |F - I| (Frobenius) at a quadrature point of the accepted
       /// state: the deformation since the sheet was last meshed.
       double
