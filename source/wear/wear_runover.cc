@@ -186,12 +186,19 @@ namespace surfin
       const bool                               fix_master) const
     {
       // The lines of this process' relevant unknowns (on several processes
-      // the top's lists hold all processes' unknowns).
-      constraints.reinit(locally_relevant_dofs);
+      // the top's lists hold all processes' unknowns), and of the master and
+      // its anchor: a process whose top is tied to the master must hold
+      // the master's line as well, even without the master's cell, or it
+      // would add its top's rows to the master's row while the master is
+      // held in the closing stage.
+      dealii::IndexSet lines = locally_relevant_dofs;
+      for (const auto dof : {master_dof, closing_anchor_dof})
+        if (dof != dealii::numbers::invalid_dof_index)
+          lines.add_index(dof);
+      constraints.reinit(lines);
       constraints.merge(periodicity);
       auto free = [&](const dealii::types::global_dof_index dof) {
-        return locally_relevant_dofs.is_element(dof) &&
-               !constraints.is_constrained(dof);
+        return lines.is_element(dof) && !constraints.is_constrained(dof);
       };
       // u_z = 0 on the top (empty unless fixed in z, 3d).
       for (const auto dof : top_z_dofs)
@@ -270,16 +277,24 @@ namespace surfin
 
       dealii::AffineConstraints<double> periodicity(locally_relevant_dofs);
       make_x_z_periodicity_constraints(dof_handler, periodicity);
+      // A process sees the periodic pairs of its own and its ghost cells
+      // only; an unknown on a ghost cell may be tied on its owner by a pair
+      // this process does not see (at the edges and corners in 3d).
+      if (distributed())
+        periodicity.make_consistent_in_parallel(locally_owned_dofs,
+                                                locally_relevant_dofs,
+                                                communicator);
       periodicity.close();
       periodic_pairs.clear();
       for (const auto &line : periodicity.get_lines())
         if (line.entries.size() == 1 && line.entries[0].second == 1.0)
           periodic_pairs.emplace_back(line.index, line.entries[0].first);
       // The master carrying the top's u_y: the first top u_y that
-      // periodicity leaves free (the smallest of the processes' first).
+      // periodicity leaves free (the smallest of the processes' first,
+      // each from the unknowns it owns).
       master_dof = dealii::numbers::invalid_dof_index;
       for (const auto dof : top_y_dofs)
-        if (locally_relevant_dofs.is_element(dof) &&
+        if (locally_owned_dofs.is_element(dof) &&
             !periodicity.is_constrained(dof))
           {
             master_dof = dof;
@@ -647,14 +662,28 @@ namespace surfin
       dealii::FEValues<dim>          fe_values(fe,
                                       quadrature,
                                       dealii::update_quadrature_points);
+      // Each process locates its own cells' points; a point that lies in
+      // no old cell stops the run on every process together.
+      std::string lost_point;
       for (const auto &cell : own_cells)
         {
+          if (!lost_point.empty())
+            break;
           fe_values.reinit(cell);
           const unsigned int c = cell->active_cell_index();
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const auto [old_cell, unit] =
-                locator.locate(fe_values.quadrature_point(q));
+              std::pair<unsigned int, dealii::Point<dim>> located;
+              try
+                {
+                  located = locator.locate(fe_values.quadrature_point(q));
+                }
+              catch (const std::exception &error)
+                {
+                  lost_point = error.what();
+                  break;
+                }
+              const auto [old_cell, unit]      = located;
               const auto               weights = gauss_point_weights(unit);
               materials::PlasticState &state   = accepted.plastic[c * n_q + q];
               state.F_p                        = 0;
@@ -671,6 +700,11 @@ namespace surfin
               state.eps_p = std::clamp(state.eps_p, low, high);
             }
         }
+      if (dealii::Utilities::MPI::logical_or(!lost_point.empty(), communicator))
+        throw std::runtime_error(lost_point.empty()
+                                   ? "rezoning: a point of another process "
+                                     "lies in no cell"
+                                   : lost_point);
 
       // The contact history (stick traction, multiplier) from the nearest
       // old contact point; the slip of the next increment is measured from

@@ -89,6 +89,13 @@ namespace surfin
      * blend_x and blend_z must be at least 2 and at most half the period.
      * Throws std::runtime_error otherwise.
      */
+    Topography
+    detrend_and_blend(const Topography  &topography,
+                      const unsigned int n_x,
+                      const unsigned int n_z,
+                      const unsigned int blend_x,
+                      const unsigned int blend_z);
+
     /**
      * Writes @p topography as a CSV, one node per line: x, z, height (mm)
      * and the weight of the measurement in the height (1 where the height
@@ -97,12 +104,5 @@ namespace surfin
      */
     void
     write_topography(const Topography &topography, const std::string &file);
-
-    Topography
-    detrend_and_blend(const Topography  &topography,
-                      const unsigned int n_x,
-                      const unsigned int n_z,
-                      const unsigned int blend_x,
-                      const unsigned int blend_z);
   } // namespace wear
 } // namespace surfin
