@@ -19,8 +19,10 @@ Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
 With --tool-wear the files carry its name (the scene's setting otherwise).
 With --output DIR the runs are kept in DIR, one folder each; a run that
 completed there before is not run again, so a study at a fine mesh can be
-run one direction at a time. The report covers every run found in DIR;
---directions chooses which of them to run now."""
+run one direction at a time, and a run that was stopped (Ctrl-C or SIGTERM,
+which end it after its last completed passover) is resumed from its
+restart.bin; its wall time is then the sum of its parts. The report covers
+every run found in DIR; --directions chooses which of them to run now."""
 import argparse
 import glob
 import json
@@ -48,15 +50,39 @@ RUNS = [("0 deg", "dissipation", ["tool/sliding angle=0"]),
         ("flat", "dissipation", FLAT)]
 
 
+EARLIER_PARTS = "earlier_wall_times.json"
+
+
+def earlier_wall_times(folder):
+    """The wall times of the stopped parts of the run in @p folder."""
+    path = os.path.join(folder, EARLIER_PARTS)
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        return json.load(f)
+
+
 def run(args, folder, law, settings):
-    """The study's run of @p law with the scene's @p settings; a run that stops
-    keeps its completed passovers, and "failure" says where it stopped."""
+    """The study's run of @p law with the scene's @p settings, resumed where
+    an earlier part of it was stopped; a run that stops keeps its completed
+    passovers, and "failure" says where it stopped."""
+    resume = []
+    summary = os.path.join(folder, "summary.json")
+    if os.path.exists(os.path.join(folder, "restart.bin")) and os.path.exists(summary):
+        with open(summary) as f:
+            stopped = json.load(f)
+        # Stopped by a signal, not by a failure (which would fail again).
+        if stopped["stop_reason"].startswith("SIG"):
+            parts = earlier_wall_times(folder) + [stopped["wall_time"]]
+            with open(os.path.join(folder, EARLIER_PARTS), "w") as f:
+                json.dump(parts, f)
+            resume = ["restart/resume=true"]
     run = run_scene(args.binary, SCENE, folder,
                     settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
                                 "wear/target cycles=10001",
                                 f"wear/max cycles per passover={args.cycles_per_passover}",
                                 "output/print timing=false"]
-                    + ([f"wear/tool wear={args.tool_wear}"] if args.tool_wear else []),
+                    + ([f"wear/tool wear={args.tool_wear}"] if args.tool_wear else []) + resume,
                     mpirun(args.processes) if args.processes > 1 else ())
     with open(os.path.join(folder, "failure.txt"), "w") as f:
         f.write(run["error"])
@@ -83,8 +109,9 @@ def collect(folder, run):
     history = read_csv(os.path.join(folder, "wear_history.csv"))
     before, worn = before_each_passover(history)
     tool = read_csv(sorted(glob.glob(os.path.join(folder, "tool-*.csv")))[-1])
+    parts = earlier_wall_times(folder) + [run["summary"]["wall_time"]]
     return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": run["summary"],
-            "failure": run["error"]}
+            "failure": run["error"], "wall_time": sum(parts), "parts": len(parts)}
 
 
 def main():
@@ -184,10 +211,11 @@ def main():
             if h is None:
                 f.write(f"| {direction} | {law} | | | | | 0 | | | | | | {r['failure']} |\n")
                 continue
+            wall_time = f"{r['wall_time']:.0f}" + (f" ({r['parts']} parts)" if r["parts"] > 1 else "")
             f.write(f"| {direction} | {law} | {h['m'][0]:.4f} | {h['m'][-1]:.4f} | {h['mu_x'][0]:.4f} | "
                     f"{h['mu_x'][-1]:.4f} | {h['cycles'][-1]:.0f} | {1e6 * h['max_wear_depth'][-1]:.2f} | "
                     f"{r['summary']['worn_volume']:.3e} | {len(h['m'])} | {int(sum(h['newton']))} | "
-                    f"{r['summary']['wall_time']:.0f} | {r['failure'] or 'no'} |\n")
+                    f"{wall_time} | {r['failure'] or 'no'} |\n")
         if ("flat", "dissipation") in finished:
             flat = finished[("flat", "dissipation")]["history"]["max_wear_depth"][-1]
             f.write("\nd_W^max of the structured tool against the flat one (dissipation law, each at the cycles "
