@@ -9,12 +9,14 @@ foreach(_scenes asperity_shearing_scenes ded_deposition_scenes)
 endforeach()
 set(TEST_TIME_LIMIT 600)
 # The .mpirun=N tests: Open MPI starts processes as root only when told (CI
-# runs as root).
+# runs as root), and more processes than cores (three on a 2-core machine)
+# only when told too.
 execute_process(COMMAND id -u OUTPUT_VARIABLE _user_id
                 OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(_user_id STREQUAL "0")
   list(APPEND DEAL_II_MPIEXEC_PREFLAGS --allow-run-as-root)
 endif()
+list(APPEND DEAL_II_MPIEXEC_PREFLAGS --oversubscribe)
 # Every unit test of a directory parses the same deal.II and surfin headers,
 # which is most of its compile time (8 of 11 s for a solver test), and ctest
 # compiles each test program as part of running it. The directory's common

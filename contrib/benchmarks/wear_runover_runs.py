@@ -24,8 +24,8 @@ def completed(folder):
 def run_scene(binary, scene, folder, settings, launcher=(), environment=None):
     """Runs @p scene into @p folder with no sheet VTU and the extra
     "subsection/name=value" @p settings, started by @p launcher (e.g.
-    mpirun()) with the extra @p environment variables. Returns the summary,
-    the rows of wear_history.csv (the passovers completed, also when the run
+    mpirun()) with the extra @p environment variables. Returns the summary
+    (None if the run was killed), the rows of wear_history.csv (the passovers completed, also when the run
     stopped) and the error message up to where it names the (temporary)
     output folder."""
     args = list(launcher) + [binary, scene, "--output", folder, "--set", "output/sheet vtu every=0"]
@@ -34,8 +34,10 @@ def run_scene(binary, scene, folder, settings, launcher=(), environment=None):
     env = dict(os.environ, **(environment or {}))
     completed = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False,
                                env=env)
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
+    summary = None  # a run that was killed writes none
+    if os.path.exists(os.path.join(folder, "summary.json")):
+        with open(os.path.join(folder, "summary.json")) as f:
+            summary = json.load(f)
     rows = []
     history = os.path.join(folder, "wear_history.csv")
     if os.path.exists(history):

@@ -19,10 +19,11 @@ Usage: wear_runover_scarab_study.py [--binary build/bin/wear_runover]
 With --tool-wear the files carry its name (the scene's setting otherwise).
 With --output DIR the runs are kept in DIR, one folder each; a run that
 completed there before is not run again, so a study at a fine mesh can be
-run one direction at a time, and a run that was stopped (Ctrl-C or SIGTERM,
-which end it after its last completed passover) is resumed from its
-restart.bin; its wall time is then the sum of its parts. The report covers
-every run found in DIR; --directions chooses which of them to run now."""
+run one direction at a time, and a run that was stopped (by a signal, or
+killed) is resumed from the restart.bin of its last completed passover; its
+wall time is then the sum of its parts, each up to its last completed
+passover. The report covers every run found in DIR; --directions chooses
+which of them to run now."""
 import argparse
 import glob
 import json
@@ -62,18 +63,37 @@ def earlier_wall_times(folder):
         return json.load(f)
 
 
+def time_to_last_passover(folder):
+    """The time of the run in @p folder up to its last completed passover:
+    from when it wrote its parameters to when it wrote restart.bin."""
+    return (os.path.getmtime(os.path.join(folder, "restart.bin"))
+            - os.path.getmtime(os.path.join(folder, "parameters.prm")))
+
+
+def tool_worn_volume(tool):
+    """The worn volume of @p tool (read_csv of a tool CSV) as the program
+    sums it: depth times the node's area, half at the ends in x."""
+    xs, zs = sorted(set(tool["x"])), sorted(set(tool["z"]))
+    area = (xs[1] - xs[0]) * (zs[1] - zs[0] if len(zs) > 1 else 1.0)
+    return sum(w * area * (0.5 if x in (xs[0], xs[-1]) else 1.0) for x, w in zip(tool["x"], tool["wear_depth"]))
+
+
 def run(args, folder, law, settings):
     """The study's run of @p law with the scene's @p settings, resumed where
     an earlier part of it was stopped; a run that stops keeps its completed
     passovers, and "failure" says where it stopped."""
     resume = []
+    restart = os.path.join(folder, "restart.bin")
     summary = os.path.join(folder, "summary.json")
-    if os.path.exists(os.path.join(folder, "restart.bin")) and os.path.exists(summary):
-        with open(summary) as f:
-            stopped = json.load(f)
-        # Stopped by a signal, not by a failure (which would fail again).
-        if stopped["stop_reason"].startswith("SIG"):
-            parts = earlier_wall_times(folder) + [stopped["wall_time"]]
+    if os.path.exists(restart):
+        # Stopped by a signal (or killed: no summary), not by a failure,
+        # which would fail again.
+        stop_reason = "killed"
+        if os.path.exists(summary):
+            with open(summary) as f:
+                stop_reason = json.load(f)["stop_reason"]
+        if stop_reason == "killed" or stop_reason.startswith("SIG"):
+            parts = earlier_wall_times(folder) + [time_to_last_passover(folder)]
             with open(os.path.join(folder, EARLIER_PARTS), "w") as f:
                 json.dump(parts, f)
             resume = ["restart/resume=true"]
@@ -90,13 +110,19 @@ def run(args, folder, law, settings):
 
 
 def kept(folder):
-    """What run() returned for the run kept in @p folder."""
-    with open(os.path.join(folder, "summary.json")) as f:
-        summary = json.load(f)
-    error = ""
+    """What run() returned for the run kept in @p folder (a run that was
+    killed has no summary.json)."""
+    summary, error = None, ""
+    if os.path.exists(os.path.join(folder, "summary.json")):
+        with open(os.path.join(folder, "summary.json")) as f:
+            summary = json.load(f)
     if os.path.exists(os.path.join(folder, "failure.txt")):
         with open(os.path.join(folder, "failure.txt")) as f:
             error = f.read()
+    if summary is None:
+        with open(os.path.join(folder, "wear_history.csv")) as f:
+            passovers = len(f.readlines()) - 1
+        error = f"killed in passover {passovers + 1}; resumable"
     history = os.path.exists(os.path.join(folder, "wear_history.csv"))
     return {"summary": summary, "history": history, "error": error}
 
@@ -109,8 +135,9 @@ def collect(folder, run):
     history = read_csv(os.path.join(folder, "wear_history.csv"))
     before, worn = before_each_passover(history)
     tool = read_csv(sorted(glob.glob(os.path.join(folder, "tool-*.csv")))[-1])
-    parts = earlier_wall_times(folder) + [run["summary"]["wall_time"]]
-    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": run["summary"],
+    summary = run["summary"] or {"worn_volume": tool_worn_volume(tool), "wall_time": time_to_last_passover(folder)}
+    parts = earlier_wall_times(folder) + [summary["wall_time"]]
+    return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary,
             "failure": run["error"], "wall_time": sum(parts), "parts": len(parts)}
 
 

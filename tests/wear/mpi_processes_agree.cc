@@ -1,4 +1,9 @@
-// The runover on two MPI processes against one: the 45 deg sinusoid in 3d at
+// The runover on two and on three MPI processes against one (three on the
+// 2-core machine oversubscribed: p4est then gives a process cells between
+// the other two', which found the master's missing constraint line and the
+// periodicity a process did not see; before those fixes three processes
+// differed from one by 1.5e-4 in the first passover's friction and worn
+// volume, while two agreed). The 45 deg sinusoid in 3d at
 // l_e = 40 um, two passovers (so the second runs on the tool worn by both
 // processes' contact points), a drag over a fifth of a period with the sheet
 // rezoned whenever |F - I| exceeds 0.02 (so the states and contact histories
