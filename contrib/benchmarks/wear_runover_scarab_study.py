@@ -65,9 +65,10 @@ def earlier_wall_times(folder):
 
 def time_to_last_passover(folder):
     """The time of the run in @p folder up to its last completed passover:
-    from when it wrote its parameters to when it wrote restart.bin."""
-    return (os.path.getmtime(os.path.join(folder, "restart.bin"))
-            - os.path.getmtime(os.path.join(folder, "parameters.prm")))
+    from when it wrote its parameters to when it wrote restart.bin (0 for a
+    resumed part that completed none)."""
+    return max(0.0, os.path.getmtime(os.path.join(folder, "restart.bin"))
+               - os.path.getmtime(os.path.join(folder, "parameters.prm")))
 
 
 def tool_worn_volume(tool):
