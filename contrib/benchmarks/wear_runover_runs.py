@@ -11,33 +11,37 @@ def mpirun(processes):
     return ["mpirun", "-np", str(processes)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
 
 
+def summary_of(folder):
+    """The summary.json of the run in @p folder; None if there is none (a
+    run that was killed writes none)."""
+    path = os.path.join(folder, "summary.json")
+    if not os.path.exists(path):
+        return None
+    with open(path) as f:
+        return json.load(f)
+
+
 def completed(folder):
     """Whether the run in @p folder reached its target cycles (its
     summary.json says so)."""
-    path = os.path.join(folder, "summary.json")
-    if not os.path.exists(path):
-        return False
-    with open(path) as f:
-        return json.load(f)["completed"]
+    summary = summary_of(folder)
+    return summary is not None and summary["completed"]
 
 
 def run_scene(binary, scene, folder, settings, launcher=(), environment=None):
     """Runs @p scene into @p folder with no sheet VTU and the extra
     "subsection/name=value" @p settings, started by @p launcher (e.g.
     mpirun()) with the extra @p environment variables. Returns the summary
-    (None if the run was killed), the rows of wear_history.csv (the passovers completed, also when the run
-    stopped) and the error message up to where it names the (temporary)
-    output folder."""
+    (None if the run was killed), the rows of wear_history.csv (the
+    passovers completed, also when the run stopped) and the error message
+    up to where it names the (temporary) output folder."""
     args = list(launcher) + [binary, scene, "--output", folder, "--set", "output/sheet vtu every=0"]
     for setting in settings:
         args += ["--set", setting]
     env = dict(os.environ, **(environment or {}))
     completed = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, check=False,
                                env=env)
-    summary = None  # a run that was killed writes none
-    if os.path.exists(os.path.join(folder, "summary.json")):
-        with open(os.path.join(folder, "summary.json")) as f:
-            summary = json.load(f)
+    summary = summary_of(folder)
     rows = []
     history = os.path.join(folder, "wear_history.csv")
     if os.path.exists(history):

@@ -39,7 +39,7 @@ import matplotlib.pyplot as plt
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "contrib", "plotting"))
 from plot_wear import before_each_passover, read_csv  # noqa: E402
-from wear_runover_runs import completed, mpirun, run_scene  # noqa: E402
+from wear_runover_runs import completed, mpirun, run_scene, summary_of  # noqa: E402
 
 SCENE = os.path.join(ROOT, "parameter_files/wear_runover/scarab_honeycomb_3d.prm")
 # The flat tool with the cut-out of the 0 deg honeycomb (lambda = p, lambda_lat = sqrt(3) p).
@@ -84,20 +84,15 @@ def run(args, folder, law, settings):
     an earlier part of it was stopped; a run that stops keeps its completed
     passovers, and "failure" says where it stopped."""
     resume = []
-    restart = os.path.join(folder, "restart.bin")
-    summary = os.path.join(folder, "summary.json")
-    if os.path.exists(restart):
-        # Stopped by a signal (or killed: no summary), not by a failure,
-        # which would fail again.
-        stop_reason = "killed"
-        if os.path.exists(summary):
-            with open(summary) as f:
-                stop_reason = json.load(f)["stop_reason"]
-        if stop_reason == "killed" or stop_reason.startswith("SIG"):
-            parts = earlier_wall_times(folder) + [time_to_last_passover(folder)]
-            with open(os.path.join(folder, EARLIER_PARTS), "w") as f:
-                json.dump(parts, f)
-            resume = ["restart/resume=true"]
+    stopped = summary_of(folder)
+    # Stopped by a signal or killed (no summary), not by a failure, which
+    # would fail again.
+    if os.path.exists(os.path.join(folder, "restart.bin")) and (
+            stopped is None or stopped["stop_reason"].startswith("SIG")):
+        parts = earlier_wall_times(folder) + [time_to_last_passover(folder)]
+        with open(os.path.join(folder, EARLIER_PARTS), "w") as f:
+            json.dump(parts, f)
+        resume = ["restart/resume=true"]
     run = run_scene(args.binary, SCENE, folder,
                     settings + [f"sheet/element size={args.element_size}", f"wear/law={law}",
                                 "wear/target cycles=10001",
@@ -113,19 +108,12 @@ def run(args, folder, law, settings):
 def kept(folder):
     """What run() returned for the run kept in @p folder (a run that was
     killed has no summary.json)."""
-    summary, error = None, ""
-    if os.path.exists(os.path.join(folder, "summary.json")):
-        with open(os.path.join(folder, "summary.json")) as f:
-            summary = json.load(f)
+    error = ""
     if os.path.exists(os.path.join(folder, "failure.txt")):
         with open(os.path.join(folder, "failure.txt")) as f:
             error = f.read()
-    if summary is None:
-        with open(os.path.join(folder, "wear_history.csv")) as f:
-            passovers = len(f.readlines()) - 1
-        error = f"killed in passover {passovers + 1}; resumable"
     history = os.path.exists(os.path.join(folder, "wear_history.csv"))
-    return {"summary": summary, "history": history, "error": error}
+    return {"summary": summary_of(folder), "history": history, "error": error}
 
 
 def collect(folder, run):
@@ -136,10 +124,13 @@ def collect(folder, run):
     history = read_csv(os.path.join(folder, "wear_history.csv"))
     before, worn = before_each_passover(history)
     tool = read_csv(sorted(glob.glob(os.path.join(folder, "tool-*.csv")))[-1])
-    summary = run["summary"] or {"worn_volume": tool_worn_volume(tool), "wall_time": time_to_last_passover(folder)}
+    summary, failure = run["summary"], run["error"]
+    if summary is None:
+        summary = {"worn_volume": tool_worn_volume(tool), "wall_time": time_to_last_passover(folder)}
+        failure = f"killed in passover {len(history['m']) + 1}; resumable"
     parts = earlier_wall_times(folder) + [summary["wall_time"]]
     return {"history": history, "before": before, "worn": worn, "tool": tool, "summary": summary,
-            "failure": run["error"], "wall_time": sum(parts), "parts": len(parts)}
+            "failure": failure, "wall_time": sum(parts), "parts": len(parts)}
 
 
 def main():
